@@ -1,0 +1,30 @@
+# The project's dependencies, found in one place.
+#   Boost (headers: Multiprecision)  required by sweepcircle::kernel
+#   GMP                              optional backend of Boost.Multiprecision (faster big numbers)
+#   CGAL                             optional: CgalKernel adapter, differential tests, benchmarks
+find_package(Boost 1.71 REQUIRED)
+
+set(SWEEPCIRCLE_HAVE_GMP OFF)
+if(SWEEPCIRCLE_USE_GMP)
+  find_path(GMP_INCLUDE_DIR gmp.h)
+  find_library(GMP_LIBRARY gmp)
+  if(GMP_INCLUDE_DIR AND GMP_LIBRARY)
+    set(SWEEPCIRCLE_HAVE_GMP ON)
+    if(NOT TARGET sweepcircle_gmp)
+      add_library(sweepcircle_gmp INTERFACE IMPORTED)
+      set_target_properties(sweepcircle_gmp PROPERTIES
+        INTERFACE_INCLUDE_DIRECTORIES "${GMP_INCLUDE_DIR}"
+        INTERFACE_LINK_LIBRARIES "${GMP_LIBRARY}")
+    endif()
+  endif()
+endif()
+message(STATUS "sweepcircle: GMP backend ${SWEEPCIRCLE_HAVE_GMP}")
+
+if(SWEEPCIRCLE_BUILD_TESTS OR SWEEPCIRCLE_BUILD_BENCH OR SWEEPCIRCLE_BUILD_TOOLS OR SWEEPCIRCLE_FUZZ)
+  find_package(CGAL QUIET)
+endif()
+if(CGAL_FOUND)
+  message(STATUS "sweepcircle: CGAL ${CGAL_VERSION} found")
+else()
+  message(STATUS "sweepcircle: CGAL not found; CGAL adapters, differential tests and benchmarks are off")
+endif()

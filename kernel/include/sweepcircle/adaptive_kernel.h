@@ -1,0 +1,97 @@
+// sweepcircle: AdaptiveKernel, the default: exact signs at nearly the cost of a double determinant.
+//
+// Each predicate runs Shewchuk's ladder (1997):
+//   stage A  the determinant in double with a proven error bound (error_bounds.h); returns when
+//            the sign is certain -- nearly every call on ordinary input;
+//   stage B+ exact evaluation, out of line (predicates/adaptive_stages.h): floating-point
+//            expansions for inputs in the safe exponent range, and Boost.Multiprecision for
+//            inputs whose intermediate values could overflow or underflow.
+// The result is the exact sign for every finite double input. Non-finite inputs are outside the
+// contract (debug assertion); the public entry points that take user data reject them.
+#pragma once
+
+#include <cassert>
+#include <cmath>
+
+#include "error_bounds.h"
+#include "predicates/adaptive_stages.h"
+#include "types.h"
+
+namespace sweepcircle {
+
+struct AdaptiveKernel {
+  static constexpr const char* name = "adaptive";
+
+  static Sign orient2d(const Point2& a, const Point2& b, const Point2& c) noexcept {
+    const double detleft = (a.x - c.x) * (b.y - c.y);
+    const double detright = (a.y - c.y) * (b.x - c.x);
+    const double det = detleft - detright;
+    const double bound = error_bounds::orient2d_a * (std::fabs(detleft) + std::fabs(detright)) +
+                         error_bounds::underflow_unit;
+    if (det > bound) return Sign::positive;
+    if (-det > bound) return Sign::negative;
+    return detail::orient2d_exact(a, b, c, nullptr);
+  }
+
+  static Sign incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) noexcept {
+    const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+    const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+    const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+    const double cdxady = cdx * ady, adxcdy = adx * cdy;
+    const double adxbdy = adx * bdy, bdxady = bdx * ady;
+    const double alift = adx * adx + ady * ady;
+    const double blift = bdx * bdx + bdy * bdy;
+    const double clift = cdx * cdx + cdy * cdy;
+    const double det =
+        alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+    const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                             (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                             (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+    // An underflowed minor is multiplied by a lift, an underflowed lift by a minor bounded by the
+    // lifts' sum: the allowance scales with (1 + sum of lifts).
+    const double bound = error_bounds::incircle_a * permanent +
+                         error_bounds::underflow_unit * (1.0 + alift + blift + clift);
+    if (det > bound) return Sign::positive;
+    if (-det > bound) return Sign::negative;
+    return detail::incircle_exact(a, b, c, d, nullptr);
+  }
+
+  static Sign orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d) noexcept {
+    const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+    const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+    const double adz = a.z - d.z, bdz = b.z - d.z, cdz = c.z - d.z;
+    const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+    const double cdxady = cdx * ady, adxcdy = adx * cdy;
+    const double adxbdy = adx * bdy, bdxady = bdx * ady;
+    const double det =
+        adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+    const double az = std::fabs(adz), bz = std::fabs(bdz), cz = std::fabs(cdz);
+    const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * az +
+                             (std::fabs(cdxady) + std::fabs(adxcdy)) * bz +
+                             (std::fabs(adxbdy) + std::fabs(bdxady)) * cz;
+    const double bound = error_bounds::orient3d_a * permanent +
+                         error_bounds::underflow_unit * (1.0 + az + bz + cz);
+    if (det > bound) return Sign::positive;
+    if (-det > bound) return Sign::negative;
+    return detail::orient3d_exact(a, b, c, d, nullptr);
+  }
+
+  static Sign insphere(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                       const Point3& e) noexcept {
+    return detail::insphere_filtered(a, b, c, d, e, nullptr);
+  }
+
+  static Sign compare_distance(const Point2& o, const Point2& p, const Point2& q) noexcept {
+    const double pox = p.x - o.x, poy = p.y - o.y, qox = q.x - o.x, qoy = q.y - o.y;
+    const double s1 = pox * pox + poy * poy;
+    const double s2 = qox * qox + qoy * qoy;
+    const double det = s1 - s2;
+    const double bound =
+        error_bounds::compare_distance_a * (s1 + s2) + error_bounds::underflow_unit;
+    if (det > bound) return Sign::positive;
+    if (-det > bound) return Sign::negative;
+    return detail::compare_distance_exact(o, p, q, nullptr);
+  }
+};
+
+}  // namespace sweepcircle

@@ -1,0 +1,38 @@
+// sweepcircle: the value types every kernel and algorithm shares.
+#pragma once
+
+#include "fp_environment.h"
+
+namespace sweepcircle {
+
+/// The three-valued answer of every predicate.
+enum class Sign : int { negative = -1, zero = 0, positive = 1 };
+
+constexpr Sign operator-(Sign s) noexcept { return static_cast<Sign>(-static_cast<int>(s)); }
+
+/// Sign of a double (for signs of exactly computed values); -0.0 is zero.
+constexpr Sign sign_of(double v) noexcept {
+  return v > 0 ? Sign::positive : (v < 0 ? Sign::negative : Sign::zero);
+}
+
+struct Point2 {
+  double x, y;
+};
+
+struct Point3 {
+  double x, y, z;
+};
+
+constexpr bool operator==(const Point2& a, const Point2& b) noexcept { return a.x == b.x && a.y == b.y; }
+constexpr bool operator!=(const Point2& a, const Point2& b) noexcept { return !(a == b); }
+constexpr bool operator==(const Point3& a, const Point3& b) noexcept {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+constexpr bool operator!=(const Point3& a, const Point3& b) noexcept { return !(a == b); }
+
+/// Lexicographic order on (x, then y); exact, it compares doubles.
+constexpr bool lexicographically_less(const Point2& a, const Point2& b) noexcept {
+  return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
+
+}  // namespace sweepcircle

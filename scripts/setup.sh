@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages sweepcircle needs, when they are missing. Idempotent.
+# Usage: scripts/setup.sh [extra-package ...]
+set -euo pipefail
+
+packages=(
+  ca-certificates cmake make g++ clang            # toolchains (clang: header check, fuzzing)
+  libboost-dev libgmp-dev                          # Boost.Multiprecision with the GMP backend
+  libcgal-dev                                      # CGAL: adapter, differential tests, benchmarks
+  libgtest-dev librapidcheck-dev                   # tests
+  libbenchmark-dev                                 # benchmarks
+  libfuzzer-14-dev libclang-rt-14-dev llvm-14      # libFuzzer, sanitizer runtimes, llvm-cov
+  gnuplot-nox                                      # benchmark plots
+  "$@"
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  as_root=()
+  [ "$(id -u)" -eq 0 ] || as_root=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${as_root[@]}" apt-get update -q
+  "${as_root[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

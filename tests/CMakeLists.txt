@@ -1,0 +1,41 @@
+# The test suite: GoogleTest + RapidCheck under ctest.
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(GoogleTest)
+
+# sweepcircle_add_test(NAME SOURCES src... [LIBS lib...] [CGAL])
+#   one GoogleTest executable, each test case registered with ctest.
+function(sweepcircle_add_test name)
+  cmake_parse_arguments(T "CGAL" "" "SOURCES;LIBS" ${ARGN})
+  if(T_CGAL AND NOT CGAL_FOUND)
+    return()
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE sweepcircle_warnings GTest::gtest_main rapidcheck_gtest rapidcheck ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  if(T_CGAL)
+    target_link_libraries(${name} PRIVATE CGAL::CGAL)
+    target_compile_definitions(${name} PRIVATE SWEEPCIRCLE_HAVE_CGAL=1)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+endfunction()
+
+add_subdirectory(kernel)
+foreach(part triangulation tools packaging)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
+    add_subdirectory(${part})
+  endif()
+endforeach()
+
+# Public headers compile as C++17 without warnings (-Wall -Wextra -Wpedantic -Werror), with
+# every compiler found (g++ 12 and clang 14 on Debian 12).
+set(_header_check_includes
+  -I${PROJECT_SOURCE_DIR}/kernel/include -I${PROJECT_SOURCE_DIR}/triangulation/include)
+foreach(compiler g++ clang++)
+  find_program(_hc_${compiler} ${compiler})
+  if(_hc_${compiler})
+    add_test(NAME public_headers_compile_cleanly_${compiler}
+      COMMAND ${_hc_${compiler}} -std=c++17 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off
+              -fsyntax-only ${_header_check_includes} -x c++ ${CMAKE_CURRENT_SOURCE_DIR}/support/all_public_headers.cpp)
+  endif()
+endforeach()

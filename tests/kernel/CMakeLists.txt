@@ -1,0 +1,1 @@
+sweepcircle_add_test(kernel_tests SOURCES predicates_test.cpp LIBS sweepcircle::kernel)

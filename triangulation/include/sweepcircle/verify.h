@@ -1,0 +1,54 @@
+// sweepcircle: the exact verifier of a planar Delaunay triangulation given as plain index arrays.
+//
+// Shares no code with the sweep beyond the kernel's predicates, so it can judge it -- and
+// triangulations made by other programs.
+//
+// API (implemented in verify_impl.h, included below):
+//   VerifyReport verify(const Point2* points, std::size_t n,
+//                       const std::uint32_t* triangles, std::size_t triangle_count,
+//                       const std::uint32_t* halfedges = nullptr);   // halfedges optional
+//   VerifyReport verify(const Point2* points, std::size_t n, const Triangulation& t);
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <sweepcircle/kernel.h>
+
+#include "triangulation_types.h"
+
+namespace sweepcircle {
+
+enum class ViolationKind {
+  bad_index,            ///< a triangle names a point index >= n
+  missing_vertex,       ///< a non-duplicate input point is no vertex of any triangle
+  degenerate_triangle,  ///< a triangle with zero area or a repeated vertex
+  clockwise_triangle,   ///< a triangle not counter-clockwise
+  halfedge_mismatch,    ///< halfedges not symmetric or not joining the same two vertices
+  edge_overused,        ///< an edge shared by more than two triangles, or twice the same way
+  boundary_not_closed,  ///< unpaired half-edges do not form one closed cycle
+  boundary_not_convex,  ///< the boundary has a right turn (not the convex hull)
+  wrong_triangle_count, ///< triangle count differs from 2n - b - 2
+  area_mismatch,        ///< triangle areas do not add up to the hull's area exactly
+  not_delaunay,         ///< an interior edge whose opposite vertex is strictly inside
+  not_collinear,        ///< no triangles, but the points are not all collinear
+};
+
+const char* violation_name(ViolationKind kind) noexcept;
+
+struct Violation {
+  ViolationKind kind;
+  std::string message;               ///< human-readable, names the indices
+  std::vector<std::size_t> indices;  ///< point, triangle or half-edge indices involved
+};
+
+struct VerifyReport {
+  std::vector<Violation> violations;  ///< at most max_reported per kind; counts has all
+  std::vector<std::size_t> counts;    ///< per ViolationKind, how many were found
+  bool ok() const noexcept { return violations.empty(); }
+  std::string summary() const;        ///< one line per violation
+};
+
+}  // namespace sweepcircle
