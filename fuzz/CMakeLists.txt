@@ -1,0 +1,68 @@
+# Fuzz targets (see fuzz/README.md).
+#   SWEEPCIRCLE_FUZZ=ON (clang): real fuzzers, linked with the engine (libFuzzer by default).
+#   otherwise (any compiler, ordinary test builds): each target linked with replay_main.cpp and
+#   one ctest per target replaying fuzz/corpus/<target>/ and fuzz/crashers/<target>/.
+set(SWEEPCIRCLE_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING
+    "Link flags of the fuzzing engine (OSS-Fuzz passes its \$LIB_FUZZING_ENGINE here)")
+set(SWEEPCIRCLE_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+    "Sanitizers of the fuzz build; empty when CXXFLAGS already carry them (OSS-Fuzz)")
+
+if(SWEEPCIRCLE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SWEEPCIRCLE_FUZZ=ON needs clang (e.g. CXX=clang++-14, or afl-clang-fast++)")
+  endif()
+  set(_fuzz_compile_flags)
+  set(_fuzz_link_flags)
+  separate_arguments(_engine UNIX_COMMAND "${SWEEPCIRCLE_FUZZ_ENGINE}")
+  if(SWEEPCIRCLE_FUZZ_SANITIZERS)
+    list(APPEND _fuzz_compile_flags -fsanitize=${SWEEPCIRCLE_FUZZ_SANITIZERS}
+         -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+    list(APPEND _fuzz_link_flags -fsanitize=${SWEEPCIRCLE_FUZZ_SANITIZERS})
+  endif()
+  list(APPEND _fuzz_compile_flags -fsanitize=fuzzer-no-link)
+  list(APPEND _fuzz_link_flags ${_engine})
+endif()
+
+set(SWEEPCIRCLE_FUZZ_TARGETS "" CACHE INTERNAL "")
+if(NOT SWEEPCIRCLE_FUZZ)
+  add_library(sweepcircle_fuzz_replay OBJECT replay_main.cpp)
+  target_link_libraries(sweepcircle_fuzz_replay PRIVATE sweepcircle_warnings)
+  target_compile_features(sweepcircle_fuzz_replay PRIVATE cxx_std_17)
+endif()
+
+# sweepcircle_add_fuzzer(NAME SOURCES src... [LIBS lib...])
+function(sweepcircle_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  set(target fuzz_${name})
+  add_executable(${target} ${F_SOURCES})
+  target_link_libraries(${target} PRIVATE sweepcircle_warnings ${F_LIBS})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/crashers/${name})
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/crashers/${name})
+  endif()
+  if(SWEEPCIRCLE_FUZZ)
+    target_compile_options(${target} PRIVATE ${_fuzz_compile_flags})
+    target_link_options(${target} PRIVATE ${_fuzz_link_flags})
+    # -runs=0: execute the given inputs once each, then stop.
+    set(command ${target} -runs=0 ${inputs})
+  else()
+    target_link_libraries(${target} PRIVATE sweepcircle_fuzz_replay)
+    set(command ${target} ${inputs})
+  endif()
+  if(SWEEPCIRCLE_BUILD_TESTS)
+    add_test(NAME fuzz_replay_${name} COMMAND ${command})
+    set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz)
+  endif()
+  set(SWEEPCIRCLE_FUZZ_TARGETS ${SWEEPCIRCLE_FUZZ_TARGETS} ${name} CACHE INTERNAL "")
+endfunction()
+
+foreach(predicate orient2d incircle orient3d insphere compare_distance)
+  sweepcircle_add_fuzzer(${predicate} SOURCES ${predicate}.cpp LIBS sweepcircle::kernel)
+endforeach()
+
+# All fuzzers at once: cmake --build B --target fuzzers
+add_custom_target(fuzzers)
+foreach(name ${SWEEPCIRCLE_FUZZ_TARGETS})
+  add_dependencies(fuzzers fuzz_${name})
+endforeach()

@@ -1,0 +1,14 @@
+// Fuzz target: AdaptiveKernel::compare_distance must give the exact sign (ExactKernel<>, rationals) on
+// every finite input. Decoding modes: fuzz_input.h.
+#include "fuzz_input.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace sweepcircle;
+  const auto d = fuzz::decode<3, fuzz::Variety::equidistant>(data, size);
+  if (!d.finite()) return 0;  // outside the predicates' contract
+  const Sign adaptive = AdaptiveKernel::compare_distance(d.p2(0), d.p2(1), d.p2(2));
+  const Sign exact = ExactKernel<>::compare_distance(d.p2(0), d.p2(1), d.p2(2));
+  if (adaptive != exact)
+    fuzz::report_mismatch("compare_distance", d, static_cast<int>(adaptive), static_cast<int>(exact));
+  return 0;
+}

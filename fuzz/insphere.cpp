@@ -1,0 +1,14 @@
+// Fuzz target: AdaptiveKernel::insphere must give the exact sign (ExactKernel<>, rationals) on
+// every finite input. Decoding modes: fuzz_input.h.
+#include "fuzz_input.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace sweepcircle;
+  const auto d = fuzz::decode<5, fuzz::Variety::sphere>(data, size);
+  if (!d.finite()) return 0;  // outside the predicates' contract
+  const Sign adaptive = AdaptiveKernel::insphere(d.p3(0), d.p3(1), d.p3(2), d.p3(3), d.p3(4));
+  const Sign exact = ExactKernel<>::insphere(d.p3(0), d.p3(1), d.p3(2), d.p3(3), d.p3(4));
+  if (adaptive != exact)
+    fuzz::report_mismatch("insphere", d, static_cast<int>(adaptive), static_cast<int>(exact));
+  return 0;
+}

@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""Writes the seed corpora fuzz/corpus/<target>/seed-*: the hard cases of the kernel tests as
+fuzzer inputs. Deterministic; rerun after changing fuzz_input.h's format, then commit.
+
+Raw-bits inputs (mode byte 0) spell the coordinates directly: classroom grids, exactly
+collinear/cocircular/coplanar/cospherical integer configurations, scaled into the subnormal range
+and near DBL_MAX, with signed zeros and one-ulp perturbations. Each structured mode also gets a
+few inputs (a one-byte input is valid: the reader pads with zeros)."""
+import math
+import os
+import random
+import struct
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MODES = 6  # fuzz_input.h: mode_count
+TRUE_MIN = 5e-324
+DBL_MAX = sys.float_info.max
+
+def raw(coords):
+    return bytes([0]) + b"".join(struct.pack("<d", c) for c in coords)
+
+def flat(points):
+    return [c for p in points for c in p]
+
+def nextafter(x, k):
+    for _ in range(abs(k)):
+        x = math.nextafter(x, math.inf if k > 0 else -math.inf)
+    return x
+
+# Exactly degenerate integer configurations per target (the degenerate role is the last point).
+BASES = {
+    "orient2d": [
+        [(0, 0), (1, 1), (2, 2)],
+        [(1, 0), (3, 1), (7, 3)],
+        [(-3, 5), (0, 5), (4, 5)],
+        [(0, 0), (0, 0), (1, 2)],  # repeated point
+    ],
+    "incircle": [
+        [(0, 0), (1, 0), (1, 1), (0, 1)],               # classroom square
+        [(3, 4), (5, 0), (-4, 3), (0, -5)],            # r = 5 lattice circle
+        [(63, 16), (-33, 56), (-60, -25), (52, -39)],  # r = 65
+        [(0, 0), (2, 0), (1, 1), (1, 1)],               # repeated point
+    ],
+    "orient3d": [
+        [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0)],
+        [(1, 2, 3), (4, 5, 6), (7, 8, 10), (10, 11, 13)],  # coplanar, tilted
+        [(0, 0, 0), (1, 1, 1), (2, 2, 2), (3, 1, 2)],      # three collinear
+    ],
+    "insphere": [
+        [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)],   # cube corners
+        [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, 0, 1), (0, -1, 0)],  # octahedron
+        [(3, 4, 0), (0, 3, 4), (4, 0, 3), (5, 0, 0), (0, 0, -5)],   # r = 5 sphere
+    ],
+    "compare_distance": [
+        [(0, 0), (3, 4), (5, 0)],
+        [(1, 1), (1, 2), (2, 1)],
+        [(0, 0), (0, 0), (0, 0)],
+        [(7, -3), (7 + 63, -3 + 16), (7 - 33, -3 + 56)],
+    ],
+}
+
+# Scales that keep small integers exact: subnormal, tiny, classroom, large, near overflow.
+SCALES = [1.0, TRUE_MIN, 2.0 ** -1060, 2.0 ** -540, 2.0 ** 500, 2.0 ** 1000, 2.0 ** 1018]
+
+def seeds_for(target, rng):
+    out = []
+    for base in BASES[target]:
+        for s in SCALES:
+            pts = [tuple(c * s for c in p) for p in base]
+            out.append(raw(flat(pts)))
+        # One-ulp perturbations of the last point, and a large common offset (rounds).
+        pts = [tuple(float(c) for c in p) for p in base]
+        last = list(pts[-1])
+        last[0] = nextafter(last[0] + 0.5, 1) if last[0] == 0 else nextafter(last[0], 1)
+        out.append(raw(flat(pts[:-1] + [tuple(last)])))
+        off = 2.0 ** 52 + 0.5
+        out.append(raw(flat([tuple(c + off for c in p) for p in pts])))
+    dim = len(BASES[target][0][0])
+    npts = len(BASES[target][0])
+    n = dim * npts
+    if dim == 2 and npts == 3:
+        # Shewchuk's near-collinear classic: (0.5 + i ulp, 0.5 + j ulp), (12, 12), (24, 24).
+        for i, j in [(0, 1), (1, 0), (3, 7), (-2, 5)]:
+            out.append(raw([nextafter(0.5, i), nextafter(0.5, j), 12.0, 12.0, 24.0, 24.0]))
+    out.append(raw([-0.0 if k % 2 else 0.0 for k in range(n)]))                  # signed zeros
+    out.append(raw([(-1) ** k * DBL_MAX * (0.5 if k % 3 else 1.0) for k in range(n)]))  # overflow
+    out.append(raw([TRUE_MIN * ((k * 7) % 5 - 2) for k in range(n)]))            # subnormals
+    # Structured modes: the empty configuration of each, and random bytes.
+    for mode in range(1, MODES):
+        out.append(bytes([mode]))
+        for _ in range(4):
+            out.append(bytes([mode]) + bytes(rng.randrange(256) for _ in range(rng.randrange(8, 64))))
+    # exact_degenerate at chosen scales (u16 e + 1074), with and without offset and nudges.
+    # Bytes exact_configuration reads per target, so the scale selector lands where intended.
+    body_len = {"orient2d": 7, "incircle": 7, "orient3d": 17, "insphere": 14, "compare_distance": 6}
+    for e in (0, -1074, -1040, 40, 960, 1000):
+        body = bytes(rng.randrange(256) for _ in range(body_len[target]))
+        sel = e + 1074
+        out.append(bytes([3]) + body + struct.pack("<H", sel) + bytes([0]))
+        tail = bytes(rng.randrange(256) for _ in range(40))
+        out.append(bytes([3]) + body + struct.pack("<H", sel) + bytes([3]) + tail)
+    return out
+
+def main():
+    rng = random.Random(20261213)
+    for target in BASES:
+        d = os.path.join(HERE, "corpus", target)
+        os.makedirs(d, exist_ok=True)
+        for name in os.listdir(d):
+            if name.startswith("seed-"):
+                os.remove(os.path.join(d, name))
+        for i, data in enumerate(seeds_for(target, rng)):
+            with open(os.path.join(d, "seed-%03d" % i), "wb") as f:
+                f.write(data)
+        print(target, len(os.listdir(d)))
+
+if __name__ == "__main__":
+    main()
