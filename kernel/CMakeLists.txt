@@ -12,5 +12,6 @@ target_compile_options(sweepcircle_kernel INTERFACE
   $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-ffp-contract=off>)
 if(SWEEPCIRCLE_HAVE_GMP)
   target_compile_definitions(sweepcircle_kernel INTERFACE SWEEPCIRCLE_HAVE_GMP=1)
-  target_link_libraries(sweepcircle_kernel INTERFACE $<BUILD_INTERFACE:sweepcircle_gmp> $<INSTALL_INTERFACE:gmp>)
+  # Installed: sweepcircle::gmp is found and defined by sweepcircleConfig.cmake.
+  target_link_libraries(sweepcircle_kernel INTERFACE $<BUILD_INTERFACE:sweepcircle_gmp> $<INSTALL_INTERFACE:sweepcircle::gmp>)
 endif()

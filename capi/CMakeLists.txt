@@ -1,0 +1,30 @@
+# sweepcircle::c -- the C API: a C99 header and a small compiled library (C++ inside) that
+# C programs link, and Fortran programs through the iso_c_binding module in fortran/.
+if(NOT EXISTS "${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle/triangulation.h")
+  # The C API wraps triangulate(); until that header exists the rest of the tree still builds.
+  message(STATUS "sweepcircle: <sweepcircle/triangulation.h> not present; sweepcircle::c not built")
+  return()
+endif()
+
+# Static unless BUILD_SHARED_LIBS; position-independent either way, so it can go into a host's
+# shared library or Python/Fortran extension module.
+add_library(sweepcircle_c src/sweepcircle_c.cpp)
+add_library(sweepcircle::c ALIAS sweepcircle_c)
+set_target_properties(sweepcircle_c PROPERTIES
+  EXPORT_NAME c
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden          # only the SWEEPCIRCLE_C_API functions are exported
+  VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(sweepcircle_c PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(sweepcircle_c PRIVATE sweepcircle::triangulation $<BUILD_INTERFACE:sweepcircle_warnings>)
+target_compile_definitions(sweepcircle_c PRIVATE SWEEPCIRCLE_VERSION_STRING="${PROJECT_VERSION}")
+get_target_property(_sweepcircle_c_type sweepcircle_c TYPE)
+if(_sweepcircle_c_type STREQUAL "SHARED_LIBRARY")
+  target_compile_definitions(sweepcircle_c PUBLIC SWEEPCIRCLE_C_SHARED PRIVATE SWEEPCIRCLE_C_BUILDING)
+endif()
+
+# The Fortran bindings are source (a .mod file is compiler-specific): users compile this file.
+set(SWEEPCIRCLE_FORTRAN_MODULE_SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/fortran/sweepcircle.f90"
+  CACHE INTERNAL "the sweepcircle Fortran module (iso_c_binding interface to sweepcircle::c)")

@@ -1,0 +1,138 @@
+/* sweepcircle: the C API (C99, also valid C++). Link sweepcircle::c (CMake) or
+ * `pkg-config --libs sweepcircle`.
+ *
+ * The ABI is kept plain so Fortran (iso_c_binding) can call it directly: pointers, size_t
+ * counts, uint32_t indices, int status codes, structs of those. No global state; every
+ * function is reentrant. No C++ exception ever crosses this boundary.
+ *
+ *   double xy[] = {x0, y0, x1, y1, ...};             n points, 2n doubles
+ *   sweepcircle_triangulation t;
+ *   sweepcircle_error err;
+ *   if (sweepcircle_triangulate(xy, n, NULL, &t, &err) != SWEEPCIRCLE_OK) {
+ *     fprintf(stderr, "%s\n", err.message);          err.index names a bad point
+ *   }
+ *   ... t.triangles[3*i + k], t.halfedges[e], t.hull[j], t.vertex_of[p] ...
+ *   sweepcircle_triangulation_free(&t);
+ *
+ * Indices are 0-based input point indices, as in the C++ sweepcircle::Triangulation
+ * (see <sweepcircle/triangulation_types.h>, which documents every array).
+ */
+#ifndef SWEEPCIRCLE_SWEEPCIRCLE_H
+#define SWEEPCIRCLE_SWEEPCIRCLE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(SWEEPCIRCLE_C_SHARED) && defined(_WIN32)
+#  ifdef SWEEPCIRCLE_C_BUILDING
+#    define SWEEPCIRCLE_C_API __declspec(dllexport)
+#  else
+#    define SWEEPCIRCLE_C_API __declspec(dllimport)
+#  endif
+#elif defined(__GNUC__)
+#  define SWEEPCIRCLE_C_API __attribute__((visibility("default")))
+#else
+#  define SWEEPCIRCLE_C_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Status codes. Every function that can fail returns one of these as an int. */
+enum {
+  SWEEPCIRCLE_OK = 0,
+  SWEEPCIRCLE_INVALID_ARGUMENT = 1,  /* a NULL pointer where an array is needed, bad option */
+  SWEEPCIRCLE_NON_FINITE_INPUT = 2,  /* a NaN or infinite coordinate; error.index names the point */
+  SWEEPCIRCLE_TOO_MANY_POINTS = 3,   /* more points than 32-bit indices can address */
+  SWEEPCIRCLE_OUT_OF_MEMORY = 4,
+  SWEEPCIRCLE_NOT_DELAUNAY = 5,      /* sweepcircle_verify*: the triangulation is invalid */
+  SWEEPCIRCLE_INTERNAL_ERROR = 6     /* a bug in sweepcircle: please report error.message */
+};
+
+/* "No half-edge": halfedges[e] of a hull half-edge. Equals sweepcircle::Triangulation::none. */
+#define SWEEPCIRCLE_NONE UINT32_C(0xffffffff)
+
+/* Length of sweepcircle_error.message, including the terminating NUL. */
+#define SWEEPCIRCLE_MESSAGE_SIZE 256
+
+/* Filled by every function taking a sweepcircle_error* (which may be NULL). A fixed buffer,
+ * so reporting needs no allocation, not even for SWEEPCIRCLE_OUT_OF_MEMORY. */
+typedef struct sweepcircle_error {
+  int status;      /* the same value the function returned */
+  size_t index;    /* SWEEPCIRCLE_NON_FINITE_INPUT: the first bad point; otherwise SIZE_MAX */
+  size_t count;    /* SWEEPCIRCLE_NOT_DELAUNAY: the number of violations found; otherwise 0 */
+  char message[SWEEPCIRCLE_MESSAGE_SIZE];  /* NUL-terminated; "" on success */
+} sweepcircle_error;
+
+/* Basin heuristics (paper, Section 3.2); the result is the same triangulation with any. */
+enum {
+  SWEEPCIRCLE_BASIN_NONE = 0,
+  SWEEPCIRCLE_BASIN_ANGLE = 1,
+  SWEEPCIRCLE_BASIN_RATIO = 2  /* default */
+};
+
+/* Options; NULL means the defaults. Start from sweepcircle_options_default(). */
+typedef struct sweepcircle_options {
+  double hash_k;   /* k in the frontier hash size 1 + floor(n / k); 0 = cbrt(n) (default) */
+  int basin;       /* SWEEPCIRCLE_BASIN_*; default SWEEPCIRCLE_BASIN_RATIO */
+  int canonical;   /* nonzero (default): break cocircular ties canonically */
+} sweepcircle_options;
+
+/* A triangulation. The arrays belong to the library: release them with
+ * sweepcircle_triangulation_free(). After a failed sweepcircle_triangulate() every pointer is
+ * NULL and every count 0, so freeing is always safe. */
+typedef struct sweepcircle_triangulation {
+  size_t num_points;      /* n, as passed in */
+  size_t num_triangles;
+  uint32_t* triangles;    /* 3 * num_triangles vertex indices, counter-clockwise per triangle */
+  uint32_t* halfedges;    /* 3 * num_triangles: the opposite half-edge or SWEEPCIRCLE_NONE */
+  size_t num_hull;
+  uint32_t* hull;         /* num_hull convex-hull vertices, counter-clockwise (collinear input:
+                             the distinct points in order along the line) */
+  uint32_t* vertex_of;    /* num_points: the index each point was merged into (exact duplicates
+                             map to the smallest index with the same coordinates) */
+  void* internal_;        /* owned storage; do not touch */
+} sweepcircle_triangulation;
+
+/* The library version, "MAJOR.MINOR.PATCH". */
+SWEEPCIRCLE_C_API const char* sweepcircle_version(void);
+
+/* A fixed English name of a status code ("ok", "non-finite input", ...). Never NULL. */
+SWEEPCIRCLE_C_API const char* sweepcircle_status_string(int status);
+
+/* Fills *options with the defaults. */
+SWEEPCIRCLE_C_API void sweepcircle_options_default(sweepcircle_options* options);
+
+/* Delaunay triangulation of n points xy[2i], xy[2i+1] (xy may be NULL when n == 0).
+ * options may be NULL. On success returns SWEEPCIRCLE_OK and fills *out; otherwise *out is
+ * emptied and *error (when not NULL) says why. Fewer than 3 distinct or all collinear points
+ * give no triangles and succeed. Exact: every decision is made with exact predicates. */
+SWEEPCIRCLE_C_API int sweepcircle_triangulate(const double* xy, size_t n,
+                                              const sweepcircle_options* options,
+                                              sweepcircle_triangulation* out,
+                                              sweepcircle_error* error);
+
+/* Releases the arrays of *t and empties it (idempotent; t may be NULL). */
+SWEEPCIRCLE_C_API void sweepcircle_triangulation_free(sweepcircle_triangulation* t);
+
+/* The exact verifier on plain arrays: is (triangles, halfedges) the Delaunay triangulation of
+ * the n points xy? halfedges may be NULL (then only the triangles are checked). Returns
+ * SWEEPCIRCLE_OK when valid, SWEEPCIRCLE_NOT_DELAUNAY when not (error->message then holds the
+ * first violations, error->count their number), or another code when it could not check
+ * (bad arguments, non-finite input, out of memory). */
+SWEEPCIRCLE_C_API int sweepcircle_verify(const double* xy, size_t n, const uint32_t* triangles,
+                                         size_t num_triangles, const uint32_t* halfedges,
+                                         sweepcircle_error* error);
+
+/* The same for a result of sweepcircle_triangulate() (the C++ verify overload taking a
+ * whole Triangulation, so whatever it checks beyond the triangles is checked too). */
+SWEEPCIRCLE_C_API int sweepcircle_verify_triangulation(const double* xy, size_t n,
+                                                       const sweepcircle_triangulation* t,
+                                                       sweepcircle_error* error);
+
+#ifdef __cplusplus
+}  /* extern "C" */
+#endif
+
+#endif /* SWEEPCIRCLE_SWEEPCIRCLE_H */

@@ -1,0 +1,290 @@
+// sweepcircle: the C API (see <sweepcircle/sweepcircle.h>). A thin shell over the C++ library:
+// copy in, call, translate every exception into a status code, hand out the result's arrays.
+#include <sweepcircle/sweepcircle.h>
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <new>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <sweepcircle/triangulation.h>
+#include <sweepcircle/verify.h>
+
+#ifndef SWEEPCIRCLE_VERSION_STRING
+#error "the build defines SWEEPCIRCLE_VERSION_STRING (the project version)"
+#endif
+
+namespace {
+
+using sweepcircle::Point2;
+using sweepcircle::Triangulation;
+
+constexpr std::size_t no_index = std::numeric_limits<std::size_t>::max();
+
+// Writes the status and a printf-style message into *error (when there is one); returns status.
+#if defined(__GNUC__)
+__attribute__((format(printf, 5, 6)))
+#endif
+int fail(sweepcircle_error* error, int status, std::size_t index, std::size_t count,
+         const char* format, ...) noexcept {
+  if (error != nullptr) {
+    error->status = status;
+    error->index = index;
+    error->count = count;
+    va_list args;
+    va_start(args, format);
+    const int written = std::vsnprintf(error->message, sizeof error->message, format, args);
+    va_end(args);
+    if (written < 0) {
+      error->message[0] = '\0';
+    } else if (static_cast<std::size_t>(written) >= sizeof error->message) {
+      // Truncated: say so rather than end mid-word silently.
+      std::memcpy(error->message + sizeof error->message - 4, "...", 4);
+    }
+  }
+  return status;
+}
+
+int succeed(sweepcircle_error* error) noexcept {
+  if (error != nullptr) {
+    error->status = SWEEPCIRCLE_OK;
+    error->index = no_index;
+    error->count = 0;
+    error->message[0] = '\0';
+  }
+  return SWEEPCIRCLE_OK;
+}
+
+void clear(sweepcircle_triangulation* t) noexcept {
+  t->num_points = 0;
+  t->num_triangles = 0;
+  t->triangles = nullptr;
+  t->halfedges = nullptr;
+  t->num_hull = 0;
+  t->hull = nullptr;
+  t->vertex_of = nullptr;
+  t->internal_ = nullptr;
+}
+
+std::uint32_t* data_or_null(std::vector<std::uint32_t>& v) noexcept {
+  return v.empty() ? nullptr : v.data();
+}
+
+void copy_array(std::vector<std::uint32_t>& to, const std::uint32_t* from, std::size_t count) {
+  if (count > 0) to.assign(from, from + count);  // from may be NULL when count is 0
+}
+
+// The C API's own limits: 2n doubles must be addressable, and every point index must fit a
+// uint32_t other than SWEEPCIRCLE_NONE. (triangulate() may refuse fewer; it says so by throwing.)
+bool too_many_points(std::size_t n) noexcept {
+  return n > std::numeric_limits<std::size_t>::max() / (2 * sizeof(double)) ||
+         n >= static_cast<std::size_t>(SWEEPCIRCLE_NONE);
+}
+
+// First index whose coordinates are not both finite, or no_index.
+std::size_t first_non_finite(const double* xy, std::size_t n) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(xy[2 * i]) || !std::isfinite(xy[2 * i + 1])) return i;
+  }
+  return no_index;
+}
+
+int non_finite(sweepcircle_error* error, const double* xy, std::size_t i) noexcept {
+  return fail(error, SWEEPCIRCLE_NON_FINITE_INPUT, i, 0,
+              "point %zu has a non-finite coordinate (%g, %g)", i, xy[2 * i], xy[2 * i + 1]);
+}
+
+// Point2 is two doubles, but reading a double array through Point2* is not sanctioned by the
+// language; a copy is, and costs little next to the triangulation.
+std::vector<Point2> to_points(const double* xy, std::size_t n) {
+  std::vector<Point2> points(n);
+  for (std::size_t i = 0; i < n; ++i) points[i] = Point2{xy[2 * i], xy[2 * i + 1]};
+  return points;
+}
+
+// The exception in flight, as a status. Called only from catch blocks.
+int translate_current_exception(sweepcircle_error* error, const double* xy, std::size_t n) noexcept {
+  try {
+    throw;
+  } catch (const sweepcircle::InvalidInputError& e) {
+    // The C++ error carries an index but no kind; the point itself tells which it was.
+    const std::size_t i = e.index();
+    if (xy != nullptr && i < n && (!std::isfinite(xy[2 * i]) || !std::isfinite(xy[2 * i + 1]))) {
+      return non_finite(error, xy, i);
+    }
+    return fail(error, SWEEPCIRCLE_TOO_MANY_POINTS, no_index, 0, "%s", e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(error, SWEEPCIRCLE_OUT_OF_MEMORY, no_index, 0, "out of memory (%zu points)", n);
+  } catch (const std::length_error& e) {
+    return fail(error, SWEEPCIRCLE_OUT_OF_MEMORY, no_index, 0, "out of memory: %s", e.what());
+  } catch (const std::exception& e) {
+    return fail(error, SWEEPCIRCLE_INTERNAL_ERROR, no_index, 0, "internal error: %s", e.what());
+  } catch (...) {
+    return fail(error, SWEEPCIRCLE_INTERNAL_ERROR, no_index, 0, "internal error: unknown exception");
+  }
+}
+
+int check_points(const double* xy, std::size_t n, sweepcircle_error* error) noexcept {
+  if (n > 0 && xy == nullptr) {
+    return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0, "xy is NULL but n = %zu", n);
+  }
+  if (too_many_points(n)) {
+    return fail(error, SWEEPCIRCLE_TOO_MANY_POINTS, no_index, 0,
+                "%zu points: indices must fit 32 bits", n);
+  }
+  return SWEEPCIRCLE_OK;
+}
+
+int report_verdict(const sweepcircle::VerifyReport& report, sweepcircle_error* error) {
+  if (report.ok()) return succeed(error);
+  std::size_t total = 0;
+  for (std::size_t c : report.counts) total += c;
+  if (total == 0) total = report.violations.size();
+  std::string summary = report.summary();
+  // One line: the message is shown by C and Fortran programs as a single string.
+  while (!summary.empty() && summary.back() == '\n') summary.pop_back();
+  for (char& ch : summary) {
+    if (ch == '\n') ch = ';';
+  }
+  return fail(error, SWEEPCIRCLE_NOT_DELAUNAY, no_index, total, "%zu violation%s: %s", total,
+              total == 1 ? "" : "s", summary.c_str());
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* sweepcircle_version(void) { return SWEEPCIRCLE_VERSION_STRING; }
+
+const char* sweepcircle_status_string(int status) {
+  switch (status) {
+    case SWEEPCIRCLE_OK: return "ok";
+    case SWEEPCIRCLE_INVALID_ARGUMENT: return "invalid argument";
+    case SWEEPCIRCLE_NON_FINITE_INPUT: return "non-finite input";
+    case SWEEPCIRCLE_TOO_MANY_POINTS: return "too many points";
+    case SWEEPCIRCLE_OUT_OF_MEMORY: return "out of memory";
+    case SWEEPCIRCLE_NOT_DELAUNAY: return "not a valid Delaunay triangulation";
+    case SWEEPCIRCLE_INTERNAL_ERROR: return "internal error";
+    default: return "unknown status";
+  }
+}
+
+void sweepcircle_options_default(sweepcircle_options* options) {
+  if (options == nullptr) return;
+  const sweepcircle::Options defaults;
+  options->hash_k = defaults.hash_k;
+  switch (defaults.basin) {
+    case sweepcircle::BasinHeuristic::none: options->basin = SWEEPCIRCLE_BASIN_NONE; break;
+    case sweepcircle::BasinHeuristic::angle: options->basin = SWEEPCIRCLE_BASIN_ANGLE; break;
+    case sweepcircle::BasinHeuristic::ratio: options->basin = SWEEPCIRCLE_BASIN_RATIO; break;
+  }
+  options->canonical = defaults.canonical ? 1 : 0;
+}
+
+int sweepcircle_triangulate(const double* xy, size_t n, const sweepcircle_options* options,
+                            sweepcircle_triangulation* out, sweepcircle_error* error) {
+  if (out == nullptr) {
+    return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0, "out is NULL");
+  }
+  clear(out);
+  if (const int status = check_points(xy, n, error)) return status;
+
+  sweepcircle::Options cpp_options;
+  if (options != nullptr) {
+    if (!std::isfinite(options->hash_k) || options->hash_k < 0) {
+      return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0,
+                  "options.hash_k = %g: must be finite and >= 0", options->hash_k);
+    }
+    switch (options->basin) {
+      case SWEEPCIRCLE_BASIN_NONE: cpp_options.basin = sweepcircle::BasinHeuristic::none; break;
+      case SWEEPCIRCLE_BASIN_ANGLE: cpp_options.basin = sweepcircle::BasinHeuristic::angle; break;
+      case SWEEPCIRCLE_BASIN_RATIO: cpp_options.basin = sweepcircle::BasinHeuristic::ratio; break;
+      default:
+        return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0,
+                    "options.basin = %d: not a SWEEPCIRCLE_BASIN_* value", options->basin);
+    }
+    cpp_options.hash_k = options->hash_k;
+    cpp_options.canonical = options->canonical != 0;
+  }
+
+  try {
+    const std::vector<Point2> points = to_points(xy, n);
+    auto* result = new Triangulation(sweepcircle::triangulate<>(points.data(), n, cpp_options));
+    out->num_points = n;
+    out->num_triangles = result->triangle_count();
+    out->triangles = data_or_null(result->triangles);
+    out->halfedges = data_or_null(result->halfedges);
+    out->num_hull = result->hull.size();
+    out->hull = data_or_null(result->hull);
+    out->vertex_of = data_or_null(result->vertex_of);
+    out->internal_ = result;
+    return succeed(error);
+  } catch (...) {
+    return translate_current_exception(error, xy, n);
+  }
+}
+
+void sweepcircle_triangulation_free(sweepcircle_triangulation* t) {
+  if (t == nullptr) return;
+  delete static_cast<Triangulation*>(t->internal_);
+  clear(t);
+}
+
+int sweepcircle_verify(const double* xy, size_t n, const uint32_t* triangles, size_t num_triangles,
+                       const uint32_t* halfedges, sweepcircle_error* error) {
+  if (const int status = check_points(xy, n, error)) return status;
+  if (num_triangles > 0 && triangles == nullptr) {
+    return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0,
+                "triangles is NULL but num_triangles = %zu", num_triangles);
+  }
+  if (num_triangles > std::numeric_limits<std::size_t>::max() / (3 * sizeof(std::uint32_t))) {
+    return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0, "num_triangles = %zu is too large",
+                num_triangles);
+  }
+  // The verifier's predicates are exact for finite input only.
+  if (const std::size_t i = first_non_finite(xy, n); i != no_index) return non_finite(error, xy, i);
+  try {
+    const std::vector<Point2> points = to_points(xy, n);
+    return report_verdict(
+        sweepcircle::verify(points.data(), n, triangles, num_triangles, halfedges), error);
+  } catch (...) {
+    return translate_current_exception(error, xy, n);
+  }
+}
+
+int sweepcircle_verify_triangulation(const double* xy, size_t n, const sweepcircle_triangulation* t,
+                                     sweepcircle_error* error) {
+  if (t == nullptr) return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0, "t is NULL");
+  if (const int status = check_points(xy, n, error)) return status;
+  if (t->num_points != n) {
+    return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0,
+                "the triangulation has %zu points, not n = %zu", t->num_points, n);
+  }
+  if ((t->num_triangles > 0 && (t->triangles == nullptr || t->halfedges == nullptr)) ||
+      (t->num_hull > 0 && t->hull == nullptr) || (n > 0 && t->vertex_of == nullptr)) {
+    return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0,
+                "the triangulation has NULL arrays with nonzero counts");
+  }
+  if (const std::size_t i = first_non_finite(xy, n); i != no_index) return non_finite(error, xy, i);
+  try {
+    const std::vector<Point2> points = to_points(xy, n);
+    // Rebuilt from the arrays (not t->internal_), so a caller's edits are what gets judged.
+    Triangulation copy;
+    const std::size_t corners = 3 * t->num_triangles;
+    copy_array(copy.triangles, t->triangles, corners);
+    copy_array(copy.halfedges, t->halfedges, corners);
+    copy_array(copy.hull, t->hull, t->num_hull);
+    copy_array(copy.vertex_of, t->vertex_of, n);
+    return report_verdict(sweepcircle::verify(points.data(), n, copy), error);
+  } catch (...) {
+    return translate_current_exception(error, xy, n);
+  }
+}
+
+}  // extern "C"
