@@ -66,3 +66,7 @@ add_custom_target(fuzzers)
 foreach(name ${SWEEPCIRCLE_FUZZ_TARGETS})
   add_dependencies(fuzzers fuzz_${name})
 endforeach()
+
+# The target names, for fuzz/run.sh and fuzz/ci.sh.
+string(REPLACE ";" "\n" _fuzz_target_lines "${SWEEPCIRCLE_FUZZ_TARGETS}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/targets.txt "${_fuzz_target_lines}\n")
