@@ -1,0 +1,135 @@
+#!/usr/bin/env bash
+# Packaging CI (run by scripts/run-tests.sh): install sweepcircle into a temporary prefix and
+# build and run the C++, C and Fortran examples against the installed package only; then the
+# pkg-config file, an add_subdirectory and a FetchContent consumer, and a GMP-off install.
+# Every example triangulates the same mesh, so their outputs must agree line for line.
+# Usage: tests/packaging/ci.sh      (KEEP=1 keeps the temporary directory)
+set -euo pipefail
+here=$(cd "$(dirname "$0")/../.." && pwd)
+jobs=${JOBS:-$(nproc)}
+work=$(mktemp -d "${TMPDIR:-/tmp}/sweepcircle-packaging.XXXXXX")
+if [ "${KEEP:-0}" = 1 ]; then echo "packaging: keeping $work"; else trap 'rm -rf "$work"' EXIT; fi
+
+step() { printf -- '--- packaging: %s\n' "$*"; }
+fail() { echo "packaging: FAIL: $*" >&2; exit 1; }
+quiet() { "$@" >"$work/last.log" 2>&1 || { cat "$work/last.log" >&2; fail "$*"; }; }
+
+# Nothing may come from the build tree or a package registry: only what the prefix holds.
+isolated=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+          -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF)
+project_off=(-DSWEEPCIRCLE_BUILD_TESTS=OFF -DSWEEPCIRCLE_BUILD_TOOLS=OFF -DSWEEPCIRCLE_BUILD_BENCH=OFF)
+
+install_into() {  # install_into PREFIX BUILD_DIR [cmake options...]
+  local prefix=$1 build=$2; shift 2
+  quiet cmake -S "$here" -B "$build" "${isolated[@]}" "${project_off[@]}" -DSWEEPCIRCLE_WERROR=ON \
+    -DCMAKE_INSTALL_PREFIX="$prefix" "$@"
+  quiet cmake --build "$build" -j "$jobs"
+  quiet cmake --install "$build"
+  # A relocatable package names neither the source nor the build tree.
+  if grep -rl -e "$here" -e "$build" "$prefix/lib" "$prefix/share" 2>/dev/null; then
+    fail "the installed package refers to the source or build tree (files above)"
+  fi
+  rm -rf "$build"  # so nothing can come from it
+}
+
+# check_mesh_output FILE: what every example prints for its 12-point mesh (a 3 x 3 grid, two
+# inner points, one duplicate): 2n - b - 2 = 2*11 - 8 - 2 = 12 triangles over 11 distinct points.
+check_mesh_output() {
+  local out=$1
+  grep -qx '12 points, 12 triangles, 8 hull vertices' "$out" || fail "$out: wrong counts: $(head -1 "$out")"
+  [ "$(grep -c '^triangle [0-9]*: [0-9]* [0-9]* [0-9]*$' "$out")" = 12 ] || fail "$out: not 12 triangle lines"
+  grep -Eqx 'hull:( [0-9]+){8}' "$out" || fail "$out: bad hull line"
+  grep -qx 'point 11 merged into 4' "$out" || fail "$out: duplicate not reported"
+  [ "$(tail -1 "$out")" = 'verify: ok' ] || fail "$out: not verified"
+  if [ -f "$work/reference.txt" ]; then
+    diff -u "$work/reference.txt" "$out" || fail "$out differs from the first example's output"
+  else
+    cp "$out" "$work/reference.txt"
+  fi
+}
+
+run_example() {  # run_example NAME EXECUTABLE
+  "$2" >"$work/$1.out" 2>"$work/$1.err" || { cat "$work/$1.err" >&2; fail "$1 exited with $?"; }
+  check_mesh_output "$work/$1.out"
+  echo "packaging: $1 ok"
+}
+
+prefix=$work/prefix
+step "configure, build, install (GMP as found) into $prefix"
+install_into "$prefix" "$work/build"
+for f in include/sweepcircle/kernel.h include/sweepcircle/triangulation.h \
+         include/sweepcircle/verify.h include/sweepcircle/sweepcircle.h \
+         lib/cmake/sweepcircle/sweepcircleConfig.cmake lib/cmake/sweepcircle/sweepcircleConfigVersion.cmake \
+         lib/cmake/sweepcircle/sweepcircleTargets.cmake lib/pkgconfig/sweepcircle.pc \
+         share/sweepcircle/fortran/sweepcircle.f90; do
+  [ -f "$prefix/$f" ] || fail "not installed: $f"
+done
+ls "$prefix"/lib/libsweepcircle_c.* >/dev/null 2>&1 || fail "not installed: lib/libsweepcircle_c"
+
+for lang in cpp c fortran; do
+  step "examples/$lang against the installed package"
+  quiet cmake -S "$here/examples/$lang" -B "$work/example-$lang" "${isolated[@]}" -DCMAKE_PREFIX_PATH="$prefix"
+  found=$(sed -n 's/^sweepcircle_DIR:PATH=//p' "$work/example-$lang/CMakeCache.txt")
+  [ "$found" = "$prefix/lib/cmake/sweepcircle" ] || fail "examples/$lang found sweepcircle in '$found'"
+  quiet cmake --build "$work/example-$lang" -j "$jobs"
+done
+run_example cpp "$work/example-cpp/triangulate_mesh"
+run_example c "$work/example-c/triangulate_mesh_c"
+grep -q 'NaN input: status 2 (non-finite input), point 2' "$work/c.err" || fail "C example: NaN not reported"
+run_example fortran "$work/example-fortran/triangulate_mesh_f"
+
+step "version check: a request for another major version is refused"
+mkdir -p "$work/version2"
+cat >"$work/version2/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.16)
+project(v LANGUAGES CXX)
+find_package(sweepcircle 1.0 CONFIG QUIET)
+if(sweepcircle_FOUND)
+  message(FATAL_ERROR "sweepcircle 0.x accepted a request for 1.0")
+endif()
+CMAKE
+quiet cmake -S "$work/version2" -B "$work/version2/build" "${isolated[@]}" -DCMAKE_PREFIX_PATH="$prefix"
+
+step "pkg-config: C and C++ compiled by hand"
+export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
+pkg-config --exists --print-errors sweepcircle || fail "pkg-config cannot read sweepcircle.pc"
+# shellcheck disable=SC2046  # the flags are meant to split into words
+quiet cc -std=c99 -Wall -Wextra -Wpedantic -Werror -o "$work/pc-c" "$here/examples/c/triangulate_mesh.c" \
+  $(pkg-config --cflags --libs sweepcircle)
+run_example pkg-config-c "$work/pc-c"
+# shellcheck disable=SC2046
+quiet c++ -std=c++17 -Wall -Wextra -Wpedantic -Werror -o "$work/pc-cpp" "$here/examples/cpp/triangulate_mesh.cpp" \
+  $(pkg-config --cflags --libs sweepcircle)
+run_example pkg-config-cpp "$work/pc-cpp"
+
+for kind in subdirectory fetchcontent; do
+  step "$kind consumer (no install)"
+  quiet cmake -S "$here/tests/packaging/consumers/$kind" -B "$work/consumer-$kind" "${isolated[@]}" \
+    -DSWEEPCIRCLE_SOURCE_DIR="$here"
+  if grep -q '^CGAL_DIR' "$work/consumer-$kind/CMakeCache.txt"; then
+    fail "$kind consumer: sweepcircle looked for CGAL (test/bench dependency) as a subproject"
+  fi
+  quiet cmake --build "$work/consumer-$kind" -j "$jobs"
+  run_example "$kind-cpp" "$work/consumer-$kind/consumer_cpp"
+  run_example "$kind-c" "$work/consumer-$kind/consumer_c"
+  rm -rf "$work/consumer-$kind"
+done
+
+prefix2=$work/prefix-nogmp
+step "configure, build, install with -DSWEEPCIRCLE_USE_GMP=OFF -DSWEEPCIRCLE_BUILD_CAPI=OFF"
+install_into "$prefix2" "$work/build-nogmp" -DSWEEPCIRCLE_USE_GMP=OFF -DSWEEPCIRCLE_BUILD_CAPI=OFF
+if grep -qi gmp "$prefix2/lib/cmake/sweepcircle/sweepcircleTargets.cmake" "$prefix2/lib/pkgconfig/sweepcircle.pc"; then
+  fail "a GMP-off install still names GMP"
+fi
+[ ! -e "$prefix2/include/sweepcircle/sweepcircle.h" ] || fail "C API header installed without the C API"
+quiet cmake -S "$here/examples/cpp" -B "$work/example-cpp-nogmp" "${isolated[@]}" -DCMAKE_PREFIX_PATH="$prefix2"
+quiet cmake --build "$work/example-cpp-nogmp" -j "$jobs"
+run_example cpp-nogmp "$work/example-cpp-nogmp/triangulate_mesh"
+# Asking for the component that was not built must fail at configure time, with a message.
+if cmake -S "$here/examples/c" -B "$work/example-c-nocapi" "${isolated[@]}" -DCMAKE_PREFIX_PATH="$prefix2" \
+     >"$work/nocapi.log" 2>&1; then
+  fail "COMPONENTS c was accepted by a package without sweepcircle::c"
+fi
+grep -q 'sweepcircle' "$work/nocapi.log" || fail "no message for the missing component"
+
+echo "packaging: all checks passed"
