@@ -11,6 +11,7 @@ packages=(
   libbenchmark-dev                                 # benchmarks
   libfuzzer-14-dev libclang-rt-14-dev llvm-14      # libFuzzer, sanitizer runtimes, llvm-cov
   gnuplot-nox                                      # benchmark plots
+  gfortran pkg-config                              # C API examples and packaging CI (tests/packaging/ci.sh)
   "$@"
 )
 
