@@ -14,3 +14,26 @@ set_target_properties(capi_c99_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED
 target_link_libraries(capi_c99_test PRIVATE sweepcircle::c sweepcircle_warnings)
 add_test(NAME capi_c99_test COMMAND capi_c99_test)
 set_tests_properties(capi_c99_test PROPERTIES LABELS unit)
+
+# The header on its own, warning-free as strict C99 and as C++11 with every compiler found, and
+# the Fortran module as strict Fortran 2018.
+set(_capi_header "${PROJECT_SOURCE_DIR}/capi/include/sweepcircle/sweepcircle.h")
+set(_capi_strict -Wall -Wextra -Wpedantic -Werror -fsyntax-only -I${PROJECT_SOURCE_DIR}/capi/include)
+foreach(compiler gcc clang g++ clang++)
+  find_program(_capi_${compiler} ${compiler})
+  if(_capi_${compiler})
+    if(compiler MATCHES "\\+\\+$")
+      set(_capi_lang -std=c++11 -x c++)
+    else()
+      set(_capi_lang -std=c99 -x c)
+    endif()
+    add_test(NAME capi_header_compiles_cleanly_${compiler}
+      COMMAND ${_capi_${compiler}} ${_capi_lang} ${_capi_strict} ${_capi_header})
+  endif()
+endforeach()
+find_program(_capi_gfortran gfortran)
+if(_capi_gfortran)
+  add_test(NAME capi_fortran_module_compiles_cleanly
+    COMMAND ${_capi_gfortran} -std=f2018 -Wall -Wextra -pedantic -Werror -fsyntax-only
+            -J ${CMAKE_CURRENT_BINARY_DIR} ${SWEEPCIRCLE_FORTRAN_MODULE_SOURCE})
+endif()
