@@ -6,6 +6,9 @@ set(SWEEPCIRCLE_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING
     "Link flags of the fuzzing engine (OSS-Fuzz passes its \$LIB_FUZZING_ENGINE here)")
 set(SWEEPCIRCLE_FUZZ_SANITIZERS "address,undefined" CACHE STRING
     "Sanitizers of the fuzz build; empty when CXXFLAGS already carry them (OSS-Fuzz)")
+set(SWEEPCIRCLE_FUZZ_COMPILE_FLAGS "-fsanitize=fuzzer-no-link" CACHE STRING
+    "Coverage instrumentation of the fuzz build; empty when CXXFLAGS already carry it (OSS-Fuzz)")
+option(SWEEPCIRCLE_FUZZ_CGAL "Triangulation fuzzer also compares with CGAL (when CGAL is found)" ON)
 
 if(SWEEPCIRCLE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -19,7 +22,8 @@ if(SWEEPCIRCLE_FUZZ)
          -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
     list(APPEND _fuzz_link_flags -fsanitize=${SWEEPCIRCLE_FUZZ_SANITIZERS})
   endif()
-  list(APPEND _fuzz_compile_flags -fsanitize=fuzzer-no-link)
+  separate_arguments(_instrument UNIX_COMMAND "${SWEEPCIRCLE_FUZZ_COMPILE_FLAGS}")
+  list(APPEND _fuzz_compile_flags ${_instrument})
   list(APPEND _fuzz_link_flags ${_engine})
 endif()
 

@@ -12,6 +12,7 @@ packages=(
   libfuzzer-14-dev libclang-rt-14-dev llvm-14      # libFuzzer, sanitizer runtimes, llvm-cov
   gnuplot-nox                                      # benchmark plots
   gfortran pkg-config                              # C API examples and packaging CI (tests/packaging/ci.sh)
+  zip unzip                                        # OSS-Fuzz seed corpus archives (fuzz/ci.sh)
   "$@"
 )
 

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# CI stage of the fuzzers (run by scripts/run-tests.sh after the ctest stages, which already
+# replayed the corpora in the g++ builds):
+#   1. build the libFuzzer targets with clang (fuzz/build.sh, build/fuzz);
+#   2. replay each target's corpus and crashers under libFuzzer + ASan + UBSan;
+#   3. fuzz each target for FUZZ_SECONDS (default 30) from its corpus; any crash fails CI;
+#   4. check that fuzz/oss-fuzz/build.sh builds every target with OSS-Fuzz's libFuzzer settings.
+# New inputs go to a scratch directory, never into the checked-in corpus (fuzz/run.sh merges).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+seconds=${FUZZ_SECONDS:-30}
+build=${FUZZ_BUILD:-$root/build/fuzz}
+kernel_targets=" orient2d incircle orient3d insphere compare_distance "
+
+"$here/build.sh" "$build"
+mapfile -t targets < "$build/fuzz/targets.txt"
+
+failed=()
+for t in "${targets[@]}"; do
+  [ -n "$t" ] || continue
+  bin="$build/fuzz/fuzz_$t"
+  inputs=("$here/corpus/$t")
+  [ -d "$here/crashers/$t" ] && inputs+=("$here/crashers/$t")
+  echo "=== fuzz/ci: $t: replay ${inputs[*]#$root/} ==="
+  if ! "$bin" -runs=0 "${inputs[@]}" > "$build/ci-$t-replay.log" 2>&1; then
+    tail -40 "$build/ci-$t-replay.log"; failed+=("$t(replay)"); continue
+  fi
+  scratch="$build/ci-scratch/$t"
+  rm -rf "$scratch" && mkdir -p "$scratch/new" "$scratch/artifacts"
+  dict=()
+  if [ -f "$here/dict/$t.dict" ]; then dict=(-dict="$here/dict/$t.dict")
+  elif [[ "$kernel_targets" == *" $t "* ]]; then dict=(-dict="$here/dict/kernel.dict"); fi
+  echo "=== fuzz/ci: $t: fuzzing ${seconds}s ==="
+  if ! "$bin" -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$scratch/artifacts/" \
+      "${dict[@]}" "$scratch/new" "${inputs[@]}" > "$build/ci-$t-fuzz.log" 2>&1; then
+    grep -E -A30 'sweepcircle fuzz|==ERROR|runtime error|deadly signal' "$build/ci-$t-fuzz.log" | head -60
+    echo "fuzz/ci: $t crashed; input kept in ${scratch#$root/}/artifacts/ (reproduce: $bin FILE)"
+    failed+=("$t")
+    continue
+  fi
+  grep -E 'stat::(number_of_executed_units|average_exec_per_sec)' "$build/ci-$t-fuzz.log" | tr '\n' ' '
+  echo
+done
+
+echo "=== fuzz/ci: OSS-Fuzz build.sh with OSS-Fuzz's libFuzzer environment ==="
+oss=$(mktemp -d)
+trap 'rm -rf "$oss"' EXIT
+mkdir -p "$oss/src" "$oss/out" "$oss/work"
+ln -s "$root" "$oss/src/sweepcircle"
+oss_flags="-O1 -fno-omit-frame-pointer -gline-tables-only -fsanitize=address -fsanitize-address-use-after-scope -fsanitize=fuzzer-no-link"
+if env CC=clang CXX=clang++ CFLAGS="$oss_flags" CXXFLAGS="$oss_flags" \
+    LIB_FUZZING_ENGINE=-fsanitize=fuzzer SANITIZER=address FUZZING_ENGINE=libfuzzer \
+    SRC="$oss/src" OUT="$oss/out" WORK="$oss/work" JOBS="${JOBS:-2}" \
+    bash -eu "$here/oss-fuzz/build.sh" > "$build/ci-oss-fuzz.log" 2>&1; then
+  for t in "${targets[@]}"; do
+    [ -n "$t" ] || continue
+    if [ ! -x "$oss/out/$t" ] || [ ! -s "$oss/out/${t}_seed_corpus.zip" ]; then
+      echo "fuzz/ci: OSS-Fuzz build lacks $t or ${t}_seed_corpus.zip"; failed+=("oss-fuzz:$t"); continue
+    fi
+    # The built target must run its own seed corpus.
+    mkdir -p "$oss/seeds/$t" && (cd "$oss/seeds/$t" && unzip -q "$oss/out/${t}_seed_corpus.zip")
+    if ! "$oss/out/$t" -runs=0 "$oss/seeds/$t" > "$build/ci-oss-$t.log" 2>&1; then
+      tail -20 "$build/ci-oss-$t.log"; failed+=("oss-fuzz:$t(seeds)")
+    fi
+  done
+  echo "fuzz/ci: OSS-Fuzz build produced: $(cd "$oss/out" && ls | tr '\n' ' ')"
+else
+  tail -30 "$build/ci-oss-fuzz.log"; failed+=("oss-fuzz(build)")
+fi
+
+if ((${#failed[@]})); then
+  echo "fuzz/ci: FAILED: ${failed[*]}"
+  exit 1
+fi
+echo "fuzz/ci: all ${#targets[@]} targets replayed and fuzzed ${seconds}s each without a crash"
