@@ -1,0 +1,125 @@
+// sweepcircle::io -- writers of points (.node, text, bin) and triangulations (.ele, OFF, OBJ,
+// legacy VTK, SVG), and files that appear complete or not at all.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include <sweepcircle/io/input.h>
+#include <sweepcircle/types.h>
+
+namespace sweepcircle {
+namespace io {
+
+/// Buffered output to a file descriptor (flushed every MiB) or, default-constructed, to memory.
+/// Write failures throw FileError(name, 0, ...).
+class Sink {
+ public:
+  Sink() = default;
+  Sink(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
+  /// From now on, flush into `fd` (messages name `name`).
+  void attach(int fd, std::string name) {
+    fd_ = fd;
+    name_ = std::move(name);
+  }
+  Sink(const Sink&) = delete;
+  Sink& operator=(const Sink&) = delete;
+
+  void put(std::string_view s) {
+    buffer_.append(s.data(), s.size());
+    if (fd_ >= 0 && buffer_.size() >= (std::size_t(1) << 20)) flush();
+  }
+  void put(char c) { buffer_.push_back(c); }
+  /// The shortest decimal form that reads back to exactly the same double.
+  void put_double(double v);
+  /// Fixed-point with `decimals` digits after the point (for pictures).
+  void put_fixed(double v, int decimals);
+  void put_uint(std::uint64_t v);
+  void put_int(long long v);
+  /// Writes what is buffered to the descriptor (no-op in memory).
+  void flush();
+  /// In memory: everything written so far.
+  const std::string& str() const noexcept { return buffer_; }
+
+ private:
+  int fd_ = -1;
+  std::string name_;
+  std::string buffer_;
+};
+
+/// A file that appears complete or not at all: the writes go to a temporary file beside `path`
+/// (same directory, so the rename is atomic), which commit() renames onto `path`. Destroyed
+/// without commit() -- an error, an exception -- the temporary is removed. "-" is standard
+/// output, written directly.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  Sink& sink() noexcept { return sink_; }
+  void commit();
+
+ private:
+  std::string path_;
+  std::string temp_path_;
+  int fd_ = -1;
+  Sink sink_;
+  bool committed_ = false;
+};
+
+enum class MeshFormat { ele, off, obj, vtk, svg };
+
+/// "ele", "off", "obj", "vtk", "svg"; throws std::invalid_argument otherwise.
+MeshFormat parse_mesh_format(std::string_view name);
+/// ".ele", ".off", ...
+const char* extension(MeshFormat format) noexcept;
+/// The format named by a path's extension, if it names one.
+bool mesh_format_from_name(std::string_view path, MeshFormat& format);
+/// `path` with its extension (if any, after the last '/') replaced by `ext`.
+std::string replace_extension(const std::string& path, std::string_view ext);
+
+/// A triangulation as plain arrays; the writers know nothing of how it was made.
+struct MeshView {
+  const Point2* points = nullptr;
+  std::size_t point_count = 0;
+  const std::uint32_t* triangles = nullptr;  ///< 3 per triangle, counter-clockwise, 0-based
+  std::size_t triangle_count = 0;
+  const std::uint32_t* halfedges = nullptr;  ///< optional twins (none = 0xffffffff)
+  const std::uint32_t* hull = nullptr;       ///< optional boundary cycle (for SVG)
+  std::size_t hull_size = 0;
+  int first_index = 0;  ///< .ele numbering: the .node input's first index
+};
+
+struct SvgOptions {
+  /// Above this many points the picture shows the hull only and says what it omitted.
+  std::size_t max_points = 100000;
+  double width = 1000;  ///< pixels of the longer side of the bounding box
+};
+
+/// "<#triangles> 3 0", then "<index> <v1> <v2> <v3>", all numbered from first_index.
+void write_ele(Sink& out, const MeshView& mesh);
+/// OFF: vertices as "x y 0", faces "3 a b c" (0-based).
+void write_off(Sink& out, const MeshView& mesh);
+/// Wavefront OBJ: "v x y 0", "f a b c" (1-based, as OBJ requires).
+void write_obj(Sink& out, const MeshView& mesh);
+/// Legacy VTK unstructured grid (ASCII), VTK_TRIANGLE cells; opens in ParaView.
+void write_vtk(Sink& out, const MeshView& mesh);
+/// SVG picture: edges, points, hull, a caption with the counts (and what was omitted).
+void write_svg(Sink& out, const MeshView& mesh, const SvgOptions& options = {});
+void write_mesh(Sink& out, const MeshView& mesh, MeshFormat format, const SvgOptions& svg = {});
+
+/// Points as a .node ("<n> 2 0 0", then "<index> <x> <y>" from first_index), with an optional
+/// '#' comment line first. Coordinates are written so they read back to the same doubles.
+void write_node(Sink& out, const Point2* points, std::size_t n, int first_index,
+                std::string_view comment = {});
+void write_text(Sink& out, const Point2* points, std::size_t n, std::string_view comment = {});
+void write_bin(Sink& out, const Point2* points, std::size_t n);
+void write_points(Sink& out, const Point2* points, std::size_t n, PointFormat format,
+                  int first_index = 0, std::string_view comment = {});
+
+}  // namespace io
+}  // namespace sweepcircle

@@ -1,0 +1,424 @@
+// Readers: a line scanner over a byte buffer, std::from_chars for numbers (no iostreams, no
+// locale, no copies), errors as FileError with the line number.
+#include <sweepcircle/io/input.h>
+
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace sweepcircle {
+namespace io {
+
+FileError::FileError(std::string file, std::size_t line, std::string problem)
+    : std::runtime_error(file + (line ? ":" + std::to_string(line) : std::string()) + ": " + problem),
+      file_(std::move(file)),
+      line_(line),
+      problem_(std::move(problem)) {}
+
+namespace {
+
+bool ends_with(std::string_view s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+/// A token quoted for a message: at most 32 characters, non-printable bytes as \xHH.
+std::string quoted(const char* p, const char* end) {
+  std::string out = "'";
+  const char* stop = p;
+  while (stop < end && !is_blank(*stop) && *stop != '\n' && *stop != ',' && *stop != '#') ++stop;
+  bool cut = stop - p > 32;
+  if (cut) stop = p + 32;
+  for (; p < stop; ++p) {
+    const auto c = static_cast<unsigned char>(*p);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out + (cut ? "...'" : "'");
+}
+
+/// Walks a buffer line by line. Within a line, fields are separated by blanks (and commas when
+/// `commas`), and '#' ends the line's content.
+class Scanner {
+ public:
+  Scanner(std::string_view data, const std::string& name, bool commas)
+      : p_(data.data()), end_(data.data() + data.size()), name_(name), commas_(commas) {}
+
+  /// Moves to the next line with content; false at the end of the buffer.
+  bool next_content_line() {
+    for (;;) {
+      if (started_) {
+        if (eol_ >= end_) return false;
+        p_ = eol_ + 1;
+        if (p_ >= end_) {  // a final newline: stay on the last line for messages
+          eol_ = end_;
+          return false;
+        }
+      }
+      started_ = true;
+      ++line_;
+      if (p_ >= end_) {
+        eol_ = end_;
+        return false;
+      }
+      const void* nl = std::memchr(p_, '\n', static_cast<std::size_t>(end_ - p_));
+      eol_ = nl ? static_cast<const char*>(nl) : end_;
+      if (has_field()) return true;
+    }
+  }
+
+  /// Skips separators; true if a field starts here (not the end of the line or a comment).
+  bool has_field() {
+    while (p_ < eol_ && (is_blank(*p_) || (commas_ && *p_ == ','))) ++p_;
+    return p_ < eol_ && *p_ != '#';
+  }
+
+  double number(const char* what) {
+    if (!has_field()) fail(std::string("missing ") + what);
+    const char* start = p_;
+    const char* q = p_;
+    if (*q == '+' && q + 1 < eol_ && *(q + 1) != '-' && *(q + 1) != '+') ++q;  // from_chars refuses '+'
+    double v = 0;
+    std::from_chars_result r{};
+    const bool negative = q < eol_ && *q == '-';
+    const char* digits = q + (negative ? 1 : 0);
+    if (eol_ - digits > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X') &&
+        (std::isxdigit(static_cast<unsigned char>(digits[2])) || digits[2] == '.')) {
+      // Hexadecimal floats (as strtod and printf("%a") know them) round-trip exactly.
+      r = std::from_chars(digits + 2, eol_, v, std::chars_format::hex);
+      if (negative) v = -v;
+    } else {
+      r = std::from_chars(q, eol_, v);
+    }
+    if (r.ec == std::errc::result_out_of_range) {
+      v = out_of_range_value(start, r.ptr, what);
+    } else if (r.ec != std::errc() || !at_separator(r.ptr)) {
+      fail(std::string("malformed ") + what + " " + quoted(start, eol_));
+    }
+    p_ = r.ptr;
+    return v;
+  }
+
+  double coordinate(const char* what) {
+    const char* start = p_;
+    const double v = number(what);
+    if (std::isnan(v)) fail(std::string("NaN ") + what + " " + quoted(start, eol_));
+    if (std::isinf(v)) fail(std::string("infinite ") + what + " " + quoted(start, eol_));
+    return v;
+  }
+
+  long long integer(const char* what) {
+    if (!has_field()) fail(std::string("missing ") + what);
+    const char* start = p_;
+    const char* q = p_;
+    if (*q == '+' && q + 1 < eol_ && *(q + 1) != '-' && *(q + 1) != '+') ++q;
+    long long v = 0;
+    const auto r = std::from_chars(q, eol_, v);
+    if (r.ec == std::errc::result_out_of_range) fail(std::string(what) + " too large " + quoted(start, eol_));
+    if (r.ec != std::errc() || !at_separator(r.ptr)) {
+      fail(std::string("malformed ") + what + " " + quoted(start, eol_) + " (expected an integer)");
+    }
+    p_ = r.ptr;
+    return v;
+  }
+
+  /// Nothing but separators or a comment may follow on this line.
+  void end_of_line(const std::string& expected) {
+    if (has_field()) fail("unexpected extra field " + quoted(p_, eol_) + " (" + expected + ")");
+  }
+
+  [[noreturn]] void fail(const std::string& problem) const { throw FileError(name_, line_, problem); }
+  std::size_t line() const noexcept { return line_; }
+  /// Bytes from the current position to the end (to bound reservations by what the input holds).
+  std::size_t remaining() const noexcept { return static_cast<std::size_t>(end_ - p_); }
+
+ private:
+  bool at_separator(const char* q) const {
+    return q == eol_ || is_blank(*q) || *q == '#' || (commas_ && *q == ',');
+  }
+
+  // from_chars reports both overflow and underflow as out of range without a value. Underflow
+  // rounds to zero or a subnormal as strtod does; overflow is an error.
+  double out_of_range_value(const char* start, const char* stop, const char* what) {
+    std::string token(start, stop);
+    errno = 0;
+    const double v = std::strtod(token.c_str(), nullptr);
+    if (std::isinf(v)) fail(std::string(what) + " overflows to infinity " + quoted(start, eol_));
+    return v;
+  }
+
+  const char* p_;
+  const char* end_;
+  const char* eol_ = nullptr;
+  const std::string& name_;
+  bool commas_;
+  bool started_ = false;
+  std::size_t line_ = 0;
+};
+
+/// A count from a header, checked against what fits in the rest of the file (each entry needs
+/// at least `min_bytes`), so a lying header cannot make us allocate gigabytes.
+std::size_t checked_count(Scanner& s, long long count, const char* what, std::size_t min_bytes) {
+  if (count < 0) s.fail(std::string("negative number of ") + what);
+  if (static_cast<unsigned long long>(count) > std::numeric_limits<std::uint32_t>::max())
+    s.fail(std::to_string(count) + " " + what + " is more than 32-bit indices can address");
+  return std::min(static_cast<std::size_t>(count), s.remaining() / min_bytes + 1);
+}
+
+/// The first index of a .node or .ele: 0 or 1 (Triangle's -z or default numbering).
+int first_index_of(Scanner& s, long long index, const char* what) {
+  if (index != 0 && index != 1)
+    s.fail("first " + std::string(what) + " index is " + std::to_string(index) + ", must be 0 or 1");
+  return static_cast<int>(index);
+}
+
+}  // namespace
+
+PointFormat point_format_from_name(std::string_view path) {
+  if (path == "-") return PointFormat::node;
+  if (ends_with(path, ".node")) return PointFormat::node;
+  if (ends_with(path, ".bin")) return PointFormat::bin;
+  return PointFormat::text;
+}
+
+PointFormat parse_point_format(std::string_view name) {
+  if (name == "node") return PointFormat::node;
+  if (name == "text") return PointFormat::text;
+  if (name == "bin") return PointFormat::bin;
+  throw std::invalid_argument("unknown input format '" + std::string(name) + "' (known: node, text, bin)");
+}
+
+PointSet parse_node(std::string_view data, const std::string& name) {
+  Scanner s(data, name, false);
+  if (!s.next_content_line()) s.fail("empty file: no .node header");
+  const long long count = s.integer("number of vertices");
+  long long dimension = 2, attributes = 0, markers = 0;
+  if (s.has_field()) dimension = s.integer("dimension");
+  if (s.has_field()) attributes = s.integer("number of attributes");
+  if (s.has_field()) markers = s.integer("number of boundary markers");
+  s.end_of_line("a .node header has 4 fields");
+  if (dimension != 2) s.fail("dimension is " + std::to_string(dimension) + ", only 2 is supported");
+  if (attributes < 0) s.fail("negative number of attributes");
+  if (markers != 0 && markers != 1) s.fail("number of boundary markers is " + std::to_string(markers) + ", must be 0 or 1");
+  const std::size_t header_line = s.line();
+  PointSet out;
+  out.points.reserve(checked_count(s, count, "vertices", 6));
+  const std::string fields = "the header announces 2 coordinates, " + std::to_string(attributes) +
+                             " attributes and " + std::to_string(markers) + " markers";
+  const auto n = static_cast<std::size_t>(count);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!s.next_content_line())
+      s.fail("truncated: the header (line " + std::to_string(header_line) + ") announces " +
+             std::to_string(n) + " vertices, the file has " + std::to_string(i));
+    const long long index = s.integer("vertex index");
+    if (i == 0) out.first_index = first_index_of(s, index, "vertex");
+    if (index != out.first_index + static_cast<long long>(i))
+      s.fail("vertex index " + std::to_string(index) + " out of sequence (expected " +
+             std::to_string(out.first_index + static_cast<long long>(i)) + ")");
+    Point2 p;
+    p.x = s.coordinate("x coordinate");
+    p.y = s.coordinate("y coordinate");
+    for (long long a = 0; a < attributes && s.has_field(); ++a) s.number("attribute");
+    if (markers && s.has_field()) s.integer("boundary marker");
+    s.end_of_line(fields);
+    out.points.push_back(p);
+  }
+  if (s.next_content_line())
+    s.fail("more vertices than the " + std::to_string(n) + " the header (line " +
+           std::to_string(header_line) + ") announces");
+  return out;
+}
+
+PointSet parse_text(std::string_view data, const std::string& name) {
+  Scanner s(data, name, true);
+  PointSet out;
+  // One point per line at most: counting newlines (memchr speed) sizes the array once.
+  std::size_t lines = 1;
+  for (const char *q = data.data(), *e = q + data.size();
+       !data.empty() && (q = static_cast<const char*>(std::memchr(q, '\n', static_cast<std::size_t>(e - q)))) != nullptr; ++q)
+    ++lines;
+  out.points.reserve(lines);
+  while (s.next_content_line()) {
+    Point2 p;
+    p.x = s.coordinate("x coordinate");
+    p.y = s.coordinate("y coordinate");
+    s.end_of_line("expected one 'x y' pair per line");
+    if (out.points.size() == std::numeric_limits<std::uint32_t>::max())
+      s.fail("more points than 32-bit indices can address");
+    out.points.push_back(p);
+  }
+  return out;
+}
+
+PointSet parse_bin(std::string_view data, const std::string& name) {
+  if (data.size() % 16 != 0)
+    throw FileError(name, 0, "truncated: " + std::to_string(data.size()) +
+                                 " bytes is not a whole number of float64 x y pairs (16 bytes each)");
+  const std::size_t n = data.size() / 16;
+  if (n > std::numeric_limits<std::uint32_t>::max())
+    throw FileError(name, 0, "more points than 32-bit indices can address");
+  PointSet out;
+  out.points.resize(n);
+  static_assert(sizeof(Point2) == 16, "Point2 is two packed doubles");
+  if (n) std::memcpy(out.points.data(), data.data(), data.size());
+  const std::uint16_t probe = 1;
+  unsigned char first_byte;
+  std::memcpy(&first_byte, &probe, 1);
+  const bool big_endian = first_byte == 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Point2& p = out.points[i];
+    if (big_endian) {
+      for (double* v : {&p.x, &p.y}) {
+        unsigned char b[8];
+        std::memcpy(b, v, 8);
+        for (int k = 0; k < 4; ++k) std::swap(b[k], b[7 - k]);
+        std::memcpy(v, b, 8);
+      }
+    }
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+      throw FileError(name, 0, "point " + std::to_string(i) + " (byte " + std::to_string(16 * i) +
+                                   ") has a " + (std::isnan(p.x) || std::isnan(p.y) ? "NaN" : "infinite") +
+                                   " coordinate");
+  }
+  return out;
+}
+
+PointSet parse_points(std::string_view data, const std::string& name, PointFormat format) {
+  switch (format) {
+    case PointFormat::node: return parse_node(data, name);
+    case PointFormat::text: return parse_text(data, name);
+    case PointFormat::bin: return parse_bin(data, name);
+  }
+  throw std::invalid_argument("unknown point format");
+}
+
+ElementSet parse_ele(std::string_view data, const std::string& name, int vertex_first_index) {
+  Scanner s(data, name, false);
+  if (!s.next_content_line()) s.fail("empty file: no .ele header");
+  const long long count = s.integer("number of triangles");
+  long long corners = 3, attributes = 0;
+  if (s.has_field()) corners = s.integer("number of nodes per triangle");
+  if (s.has_field()) attributes = s.integer("number of attributes");
+  s.end_of_line("a .ele header has 3 fields");
+  if (corners != 3 && corners != 6) s.fail("nodes per triangle is " + std::to_string(corners) + ", must be 3 or 6");
+  if (attributes < 0) s.fail("negative number of attributes");
+  const std::size_t header_line = s.line();
+  ElementSet out;
+  const std::size_t reserve = checked_count(s, count, "triangles", 8);
+  out.triangles.reserve(3 * reserve);
+  const std::string fields = "the header announces " + std::to_string(corners) + " nodes and " +
+                             std::to_string(attributes) + " attributes";
+  const auto n = static_cast<std::size_t>(count);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!s.next_content_line())
+      s.fail("truncated: the header (line " + std::to_string(header_line) + ") announces " +
+             std::to_string(n) + " triangles, the file has " + std::to_string(i));
+    const long long index = s.integer("triangle index");
+    if (i == 0) out.first_index = first_index_of(s, index, "triangle");
+    if (index != out.first_index + static_cast<long long>(i))
+      s.fail("triangle index " + std::to_string(index) + " out of sequence (expected " +
+             std::to_string(out.first_index + static_cast<long long>(i)) + ")");
+    for (long long k = 0; k < corners; ++k) {
+      const long long v = s.integer("vertex number");
+      const long long zero_based = v - vertex_first_index;
+      if (zero_based < 0)
+        s.fail("vertex number " + std::to_string(v) + " is below the points' first index " +
+               std::to_string(vertex_first_index));
+      if (zero_based >= static_cast<long long>(std::numeric_limits<std::uint32_t>::max()))
+        s.fail("vertex number " + std::to_string(v) + " is beyond 32-bit indices");
+      if (k < 3) out.triangles.push_back(static_cast<std::uint32_t>(zero_based));
+    }
+    for (long long a = 0; a < attributes && s.has_field(); ++a) s.number("attribute");
+    s.end_of_line(fields);
+  }
+  if (s.next_content_line())
+    s.fail("more triangles than the " + std::to_string(n) + " the header (line " +
+           std::to_string(header_line) + ") announces");
+  return out;
+}
+
+std::string display_name(const std::string& path) { return path == "-" ? "stdin" : path; }
+
+FileBytes::FileBytes(const std::string& path) {
+  const std::string name = display_name(path);
+  const bool is_stdin = path == "-";
+  const int fd = is_stdin ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw FileError(name, 0, std::string("cannot open: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int e = errno;
+    if (!is_stdin) ::close(fd);
+    throw FileError(name, 0, std::string("cannot read: ") + std::strerror(e));
+  }
+  if (S_ISDIR(st.st_mode)) {
+    if (!is_stdin) ::close(fd);
+    throw FileError(name, 0, "is a directory");
+  }
+  if (S_ISREG(st.st_mode) && st.st_size > 0) {
+    void* m = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    if (m != MAP_FAILED) {
+      ::madvise(m, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL);
+      data_ = static_cast<const char*>(m);
+      size_ = static_cast<std::size_t>(st.st_size);
+      mapped_ = true;
+      if (!is_stdin) ::close(fd);
+      return;
+    }
+  }
+  // Pipes, terminals, or a file mmap refused: read everything.
+  char chunk[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(fd, chunk, sizeof chunk);
+    if (got == 0) break;
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      if (!is_stdin) ::close(fd);
+      throw FileError(name, 0, std::string("cannot read: ") + std::strerror(e));
+    }
+    buffer_.append(chunk, static_cast<std::size_t>(got));
+  }
+  if (!is_stdin) ::close(fd);
+  data_ = buffer_.data();
+  size_ = buffer_.size();
+}
+
+void FileBytes::release() noexcept {
+  if (mapped_) ::munmap(const_cast<char*>(data_), size_);
+  mapped_ = false;
+  std::string().swap(buffer_);
+  data_ = nullptr;
+  size_ = 0;
+}
+
+FileBytes::~FileBytes() { release(); }
+
+PointSet read_points(const std::string& path, PointFormat format) {
+  FileBytes bytes(path);
+  return parse_points(bytes.view(), display_name(path), format);
+}
+
+ElementSet read_elements(const std::string& path, int vertex_first_index) {
+  FileBytes bytes(path);
+  return parse_ele(bytes.view(), display_name(path), vertex_first_index);
+}
+
+}  // namespace io
+}  // namespace sweepcircle

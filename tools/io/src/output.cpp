@@ -1,0 +1,421 @@
+// Writers: numbers through std::to_chars into a 1 MiB buffer, files through a temporary + rename.
+#include <sweepcircle/io/output.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace sweepcircle {
+namespace io {
+
+// ---------------------------------------------------------------------------------------- Sink
+
+void Sink::put_double(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  put(std::string_view(buf, static_cast<std::size_t>(r.ptr - buf)));
+}
+
+void Sink::put_fixed(double v, int decimals) {
+  char buf[400];  // the largest finite double in fixed notation has 309 digits
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  put(std::string_view(buf, static_cast<std::size_t>(r.ptr - buf)));
+}
+
+void Sink::put_uint(std::uint64_t v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  put(std::string_view(buf, static_cast<std::size_t>(r.ptr - buf)));
+}
+
+void Sink::put_int(long long v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  put(std::string_view(buf, static_cast<std::size_t>(r.ptr - buf)));
+}
+
+void Sink::flush() {
+  if (fd_ < 0) return;
+  const char* p = buffer_.data();
+  std::size_t left = buffer_.size();
+  while (left > 0) {
+    const ssize_t put = ::write(fd_, p, left);
+    if (put < 0) {
+      if (errno == EINTR) continue;
+      throw FileError(name_, 0, std::string("write failed: ") + std::strerror(errno));
+    }
+    p += put;
+    left -= static_cast<std::size_t>(put);
+  }
+  buffer_.clear();
+}
+
+// ---------------------------------------------------------------------------------- AtomicFile
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  if (path_ == "-") {
+    sink_.attach(STDOUT_FILENO, "stdout");
+    return;
+  }
+  const std::size_t slash = path_.rfind('/');
+  const std::string dir = slash == std::string::npos ? std::string() : path_.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? path_ : path_.substr(slash + 1);
+  if (base.empty()) throw FileError(path_, 0, "cannot write: not a file name");
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw FileError(path_, 0, "cannot write: is a directory");
+  temp_path_ = dir + "." + base + ".tmp-XXXXXX";
+  std::vector<char> name(temp_path_.begin(), temp_path_.end());
+  name.push_back('\0');
+  fd_ = ::mkstemp(name.data());
+  if (fd_ < 0) throw FileError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
+  temp_path_.assign(name.data());
+  sink_.attach(fd_, path_);
+}
+
+void AtomicFile::commit() {
+  sink_.flush();
+  if (path_ == "-") {
+    committed_ = true;
+    return;
+  }
+  // mkstemp makes the file 0600; give it the permissions an ordinary create would.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  if (::fchmod(fd_, 0666 & ~mask) != 0 || ::close(fd_) != 0) {
+    const int e = errno;
+    fd_ = -1;
+    throw FileError(path_, 0, std::string("write failed: ") + std::strerror(e));
+  }
+  fd_ = -1;
+  if (::rename(temp_path_.c_str(), path_.c_str()) != 0)
+    throw FileError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
+  committed_ = true;
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !temp_path_.empty()) ::unlink(temp_path_.c_str());
+}
+
+// ----------------------------------------------------------------------------- formats, names
+
+namespace {
+constexpr std::pair<MeshFormat, const char*> mesh_formats[] = {
+    {MeshFormat::ele, "ele"}, {MeshFormat::off, "off"}, {MeshFormat::obj, "obj"},
+    {MeshFormat::vtk, "vtk"}, {MeshFormat::svg, "svg"},
+};
+constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+}  // namespace
+
+MeshFormat parse_mesh_format(std::string_view name) {
+  for (const auto& [format, n] : mesh_formats)
+    if (name == n) return format;
+  throw std::invalid_argument("unknown output format '" + std::string(name) +
+                              "' (known: ele, off, obj, vtk, svg)");
+}
+
+const char* extension(MeshFormat format) noexcept {
+  switch (format) {
+    case MeshFormat::ele: return ".ele";
+    case MeshFormat::off: return ".off";
+    case MeshFormat::obj: return ".obj";
+    case MeshFormat::vtk: return ".vtk";
+    case MeshFormat::svg: return ".svg";
+  }
+  return "";
+}
+
+bool mesh_format_from_name(std::string_view path, MeshFormat& format) {
+  const std::size_t dot = path.rfind('.');
+  const std::size_t slash = path.rfind('/');
+  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return false;
+  const std::string_view ext = path.substr(dot + 1);
+  for (const auto& [f, n] : mesh_formats)
+    if (ext == n) {
+      format = f;
+      return true;
+    }
+  return false;
+}
+
+std::string replace_extension(const std::string& path, std::string_view ext) {
+  const std::size_t dot = path.rfind('.');
+  const std::size_t slash = path.rfind('/');
+  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+  return (has_ext ? path.substr(0, dot) : path) + std::string(ext);
+}
+
+// ------------------------------------------------------------------------------- mesh writers
+
+void write_ele(Sink& out, const MeshView& m) {
+  out.put_uint(m.triangle_count);
+  out.put(" 3 0\n");
+  const auto first = static_cast<std::uint64_t>(m.first_index);
+  for (std::size_t t = 0; t < m.triangle_count; ++t) {
+    out.put_uint(t + first);
+    for (int k = 0; k < 3; ++k) {
+      out.put(' ');
+      out.put_uint(m.triangles[3 * t + k] + first);
+    }
+    out.put('\n');
+  }
+}
+
+namespace {
+void put_xyz(Sink& out, const Point2& p) {
+  out.put_double(p.x);
+  out.put(' ');
+  out.put_double(p.y);
+  out.put(" 0\n");
+}
+}  // namespace
+
+void write_off(Sink& out, const MeshView& m) {
+  out.put("OFF\n");
+  out.put_uint(m.point_count);
+  out.put(' ');
+  out.put_uint(m.triangle_count);
+  out.put(" 0\n");
+  for (std::size_t i = 0; i < m.point_count; ++i) put_xyz(out, m.points[i]);
+  for (std::size_t t = 0; t < m.triangle_count; ++t) {
+    out.put('3');
+    for (int k = 0; k < 3; ++k) {
+      out.put(' ');
+      out.put_uint(m.triangles[3 * t + k]);
+    }
+    out.put('\n');
+  }
+}
+
+void write_obj(Sink& out, const MeshView& m) {
+  out.put("# sweepcircle Delaunay triangulation: ");
+  out.put_uint(m.point_count);
+  out.put(" vertices, ");
+  out.put_uint(m.triangle_count);
+  out.put(" triangles\n");
+  for (std::size_t i = 0; i < m.point_count; ++i) {
+    out.put("v ");
+    put_xyz(out, m.points[i]);
+  }
+  for (std::size_t t = 0; t < m.triangle_count; ++t) {
+    out.put('f');
+    for (int k = 0; k < 3; ++k) {
+      out.put(' ');
+      out.put_uint(std::uint64_t(m.triangles[3 * t + k]) + 1);
+    }
+    out.put('\n');
+  }
+}
+
+void write_vtk(Sink& out, const MeshView& m) {
+  out.put("# vtk DataFile Version 3.0\nsweepcircle Delaunay triangulation\nASCII\n"
+          "DATASET UNSTRUCTURED_GRID\nPOINTS ");
+  out.put_uint(m.point_count);
+  out.put(" double\n");
+  for (std::size_t i = 0; i < m.point_count; ++i) put_xyz(out, m.points[i]);
+  out.put("CELLS ");
+  out.put_uint(m.triangle_count);
+  out.put(' ');
+  out.put_uint(4 * std::uint64_t(m.triangle_count));
+  out.put('\n');
+  for (std::size_t t = 0; t < m.triangle_count; ++t) {
+    out.put('3');
+    for (int k = 0; k < 3; ++k) {
+      out.put(' ');
+      out.put_uint(m.triangles[3 * t + k]);
+    }
+    out.put('\n');
+  }
+  out.put("CELL_TYPES ");
+  out.put_uint(m.triangle_count);
+  out.put('\n');
+  for (std::size_t t = 0; t < m.triangle_count; ++t) out.put("5\n");  // VTK_TRIANGLE
+}
+
+void write_svg(Sink& out, const MeshView& m, const SvgOptions& options) {
+  double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
+  double max_x = -min_x, max_y = -min_x;
+  for (std::size_t i = 0; i < m.point_count; ++i) {
+    min_x = std::min(min_x, m.points[i].x);
+    max_x = std::max(max_x, m.points[i].x);
+    min_y = std::min(min_y, m.points[i].y);
+    max_y = std::max(max_y, m.points[i].y);
+  }
+  if (m.point_count == 0) min_x = min_y = max_x = max_y = 0;
+  double span = std::max(max_x - min_x, max_y - min_y);
+  if (!(span > 0 && std::isfinite(span))) span = 1;  // one point, or a span beyond doubles
+  const double margin = 12, caption = 24;
+  const double scale = options.width / span;
+  const double w = std::max(1.0, (max_x - min_x) * scale), h = std::max(1.0, (max_y - min_y) * scale);
+  const auto px = [&](const Point2& p) { return margin + (p.x - min_x) * scale; };
+  const auto py = [&](const Point2& p) { return margin + (max_y - p.y) * scale; };  // y up
+  const auto put_xy = [&](const Point2& p) {
+    out.put_fixed(std::isfinite(px(p)) ? px(p) : 0, 2);
+    out.put(' ');
+    out.put_fixed(std::isfinite(py(p)) ? py(p) : 0, 2);
+  };
+
+  const bool omitted = m.point_count > options.max_points;
+  const double total_w = w + 2 * margin, total_h = h + 2 * margin + caption;
+  out.put("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"");
+  out.put_fixed(total_w, 0);
+  out.put("\" height=\"");
+  out.put_fixed(total_h, 0);
+  out.put("\" viewBox=\"0 0 ");
+  out.put_fixed(total_w, 2);
+  out.put(' ');
+  out.put_fixed(total_h, 2);
+  out.put("\">\n<title>sweepcircle Delaunay triangulation</title>\n"
+          "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n");
+
+  // Each undirected edge once: from its half-edge with the larger twin, or the hull half-edge.
+  std::size_t edge_count = 0;
+  if (!omitted && m.triangle_count > 0) {
+    out.put("<path fill=\"none\" stroke=\"#4a7ab5\" stroke-width=\"");
+    out.put_fixed(std::clamp(2.0 * options.width / std::sqrt(double(m.point_count) + 1) / 20, 0.2, 1.2), 2);
+    out.put("\" stroke-linecap=\"round\" d=\"");
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    if (!m.halfedges) {
+      edges.reserve(3 * m.triangle_count);
+      for (std::size_t e = 0; e < 3 * m.triangle_count; ++e) {
+        const std::uint32_t a = m.triangles[e], b = m.triangles[e % 3 == 2 ? e - 2 : e + 1];
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+      std::sort(edges.begin(), edges.end());
+      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    }
+    const auto segment = [&](std::uint32_t a, std::uint32_t b) {
+      if (a >= m.point_count || b >= m.point_count) return;
+      out.put('M');
+      put_xy(m.points[a]);
+      out.put('L');
+      put_xy(m.points[b]);
+      ++edge_count;
+    };
+    if (m.halfedges) {
+      for (std::size_t e = 0; e < 3 * m.triangle_count; ++e)
+        if (m.halfedges[e] == none || m.halfedges[e] < e)
+          segment(m.triangles[e], m.triangles[e % 3 == 2 ? e - 2 : e + 1]);
+    } else {
+      for (const auto& [a, b] : edges) segment(a, b);
+    }
+    out.put("\"/>\n");
+  }
+  if (m.hull_size > 0) {
+    out.put("<polygon fill=\"none\" stroke=\"#c0392b\" stroke-width=\"1.5\" stroke-linejoin=\"round\" points=\"");
+    for (std::size_t i = 0; i < m.hull_size; ++i) {
+      if (m.hull[i] >= m.point_count) continue;
+      if (i) out.put(' ');
+      put_xy(m.points[m.hull[i]]);
+    }
+    out.put("\"/>\n");
+  }
+  if (!omitted && m.point_count > 0) {
+    // Zero-length round-capped segments: one small path instead of n circle elements.
+    out.put("<path fill=\"none\" stroke=\"#1b1b1b\" stroke-linecap=\"round\" stroke-width=\"");
+    out.put_fixed(std::clamp(options.width / std::sqrt(double(m.point_count)) / 6, 1.0, 6.0), 2);
+    out.put("\" d=\"");
+    for (std::size_t i = 0; i < m.point_count; ++i) {
+      out.put('M');
+      put_xy(m.points[i]);
+      out.put("h0");
+    }
+    out.put("\"/>\n");
+  }
+  out.put("<text x=\"");
+  out.put_fixed(margin, 0);
+  out.put("\" y=\"");
+  out.put_fixed(total_h - 8, 2);
+  out.put("\" font-family=\"sans-serif\" font-size=\"14\" fill=\"#333\">");
+  out.put_uint(m.point_count);
+  out.put(" points, ");
+  out.put_uint(m.triangle_count);
+  out.put(" triangles, ");
+  out.put_uint(m.hull_size);
+  out.put(" hull vertices");
+  if (omitted) {
+    out.put(" -- edges and points omitted (more than ");
+    out.put_uint(options.max_points);
+    out.put(" points); hull shown");
+  }
+  out.put("</text>\n</svg>\n");
+}
+
+void write_mesh(Sink& out, const MeshView& mesh, MeshFormat format, const SvgOptions& svg) {
+  switch (format) {
+    case MeshFormat::ele: return write_ele(out, mesh);
+    case MeshFormat::off: return write_off(out, mesh);
+    case MeshFormat::obj: return write_obj(out, mesh);
+    case MeshFormat::vtk: return write_vtk(out, mesh);
+    case MeshFormat::svg: return write_svg(out, mesh, svg);
+  }
+}
+
+// ----------------------------------------------------------------------------- point writers
+
+namespace {
+void put_comment(Sink& out, std::string_view comment) {
+  if (comment.empty()) return;
+  out.put("# ");
+  for (char c : comment) out.put(c == '\n' ? ' ' : c);
+  out.put('\n');
+}
+}  // namespace
+
+void write_node(Sink& out, const Point2* points, std::size_t n, int first_index, std::string_view comment) {
+  put_comment(out, comment);
+  out.put_uint(n);
+  out.put(" 2 0 0\n");
+  for (std::size_t i = 0; i < n; ++i) {
+    out.put_uint(i + static_cast<std::uint64_t>(first_index));
+    out.put(' ');
+    out.put_double(points[i].x);
+    out.put(' ');
+    out.put_double(points[i].y);
+    out.put('\n');
+  }
+}
+
+void write_text(Sink& out, const Point2* points, std::size_t n, std::string_view comment) {
+  put_comment(out, comment);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.put_double(points[i].x);
+    out.put(' ');
+    out.put_double(points[i].y);
+    out.put('\n');
+  }
+}
+
+void write_bin(Sink& out, const Point2* points, std::size_t n) {
+  unsigned char bytes[16];
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t bits[2];
+    std::memcpy(&bits[0], &points[i].x, 8);
+    std::memcpy(&bits[1], &points[i].y, 8);
+    for (int k = 0; k < 16; ++k) bytes[k] = static_cast<unsigned char>(bits[k / 8] >> (8 * (k % 8)));
+    out.put(std::string_view(reinterpret_cast<const char*>(bytes), 16));  // little-endian always
+  }
+}
+
+void write_points(Sink& out, const Point2* points, std::size_t n, PointFormat format, int first_index,
+                  std::string_view comment) {
+  switch (format) {
+    case PointFormat::node: return write_node(out, points, n, first_index, comment);
+    case PointFormat::text: return write_text(out, points, n, comment);
+    case PointFormat::bin: return write_bin(out, points, n);
+  }
+}
+
+}  // namespace io
+}  // namespace sweepcircle
