@@ -33,6 +33,35 @@ inline constexpr double insphere_a = (16.0 + 224.0 * epsilon) * epsilon;
 /// (1 - eps), covered by (5 + 64 eps) eps.
 inline constexpr double compare_distance_a = (5.0 + 64.0 * epsilon) * epsilon;
 
+// ---- bounds of the adaptive stages (Shewchuk 1997, Section 4.3; predicates.c exactinit) ------
+// Stage B evaluates exactly the determinant of the *rounded* differences (each difference x
+// carries |x - X| <= eps |X|), and estimates it by summing its expansion; the bound covers the
+// differences' roundings propagated through the degree-d polynomial (about d eps relative to
+// the permanent) plus the estimate's rounding. Stage C adds the first-order terms in the
+// differences' tails (each tail t with |t| <= eps |x|), computed in double; what it leaves out
+// is second order, O(eps^2) times the permanent, plus the error of the correction itself,
+// bounded relative to |det| by result. All of them assume no underflow or overflow, which the
+// callers guarantee with detail::safe_exponent_range before running these stages.
+
+/// Relative error of a final sum in double: (3 + 8 eps) eps, Shewchuk's resulterrbound.
+inline constexpr double result = (3.0 + 8.0 * epsilon) * epsilon;
+/// orient2d stage B: (2 + 12 eps) eps, ccwerrboundB. Only the two roundings of the differences
+/// feeding each product (and the estimate's rounding) remain.
+inline constexpr double orient2d_b = (2.0 + 12.0 * epsilon) * epsilon;
+/// orient2d stage C: (9 + 64 eps) eps^2, ccwerrboundC: the products of two tails dropped by the
+/// correction, plus the correction's own roundings, relative to the permanent.
+inline constexpr double orient2d_c = (9.0 + 64.0 * epsilon) * epsilon * epsilon;
+/// incircle stage B: (4 + 48 eps) eps, iccerrboundB (degree 4: four rounded differences per term).
+inline constexpr double incircle_b = (4.0 + 48.0 * epsilon) * epsilon;
+/// incircle stage C: (44 + 576 eps) eps^2, iccerrboundC.
+inline constexpr double incircle_c = (44.0 + 576.0 * epsilon) * epsilon * epsilon;
+/// orient3d stage B: (3 + 28 eps) eps, o3derrboundB (degree 3).
+inline constexpr double orient3d_b = (3.0 + 28.0 * epsilon) * epsilon;
+/// orient3d stage C: (26 + 288 eps) eps^2, o3derrboundC.
+inline constexpr double orient3d_c = (26.0 + 288.0 * epsilon) * epsilon * epsilon;
+/// insphere stage B: (5 + 72 eps) eps, isperrboundB (degree 5).
+inline constexpr double insphere_b = (5.0 + 72.0 * epsilon) * epsilon;
+
 /// Gradual underflow turns the relative error of a product into an absolute one of at most
 /// half the smallest subnormal, 2^-1075 (sums and differences stay exact when they are
 /// subnormal). A predicate evaluates at most a few dozen products, and an underflowed product

@@ -1,8 +1,15 @@
-// sweepcircle: the out-of-line stages of AdaptiveKernel, after the stage-A filter failed.
+// sweepcircle: the out-of-line stages of AdaptiveKernel, run after the stage-A filter failed.
 //
-// Ladder: (B..D) floating-point expansions, exact while every intermediate stays in the normal
-// range -- guaranteed by safe_exponent_range() below; otherwise the big-number stage evaluates
-// the same determinant with Boost.Multiprecision.
+// Ladder (Shewchuk 1997, Section 4.3), each rung ending in the same exit test:
+//   B  the exact determinant of the rounded differences as an expansion, estimated, with bound B;
+//      exact outright when every difference was exact (all tails zero);
+//   C  plus the first-order correction from the differences' tails, in double, with bound C;
+//   D  the whole determinant as an exact expansion (differences as two-component expansions).
+// orient2d, incircle and orient3d run B, C, D; insphere runs B and, when the differences are
+// exact, its exact value; compare_distance goes straight to the exact expansion (it is cheap).
+// The expansion stages are exact only while nothing overflows or underflows; they run only when
+// safe_exponent_range() proves that, otherwise (and for insphere with inexact differences) the
+// big-number stage evaluates the same formula with Boost.Multiprecision.
 #pragma once
 
 #include <cmath>
@@ -12,6 +19,7 @@
 
 #include "../error_bounds.h"
 #include "../exact_kernel.h"
+#include "../expansion.h"
 #include "../types.h"
 
 namespace sweepcircle {
@@ -19,6 +27,15 @@ namespace sweepcircle {
 /// Which stage of the adaptive ladder settled a call (reported to Counting).
 enum class AdaptiveStage : int { filter = 0, expansion = 1, big_number = 2 };
 inline constexpr int adaptive_stage_count = 3;
+
+inline const char* adaptive_stage_name(AdaptiveStage s) noexcept {
+  switch (s) {
+    case AdaptiveStage::filter: return "filter";
+    case AdaptiveStage::expansion: return "expansion";
+    case AdaptiveStage::big_number: return "big_number";
+  }
+  return "?";
+}
 
 namespace detail {
 
@@ -29,19 +46,34 @@ inline int exponent_field(double v) noexcept {
   return static_cast<int>((bits >> 52) & 0x7ff);
 }
 
-/// True when every value is zero or has a binary exponent in [lo, hi] (unbiased), the range in
-/// which a degree-`degree` polynomial of coordinate differences neither overflows nor underflows:
-/// each nonzero value is a multiple of 2^(lo - 52), so every product of `degree` differences and
-/// every expansion component is a multiple of 2^(degree (lo - 52)) >= 2^-1022 (normal), and every
-/// magnitude stays below 2^(degree (hi + 2) + 8) < 2^1023.
+/// The exponent window [lo, hi] (unbiased; a double with exponent e lies in [2^e, 2^(e+1))) in
+/// which the expansion stages of a degree-`Degree` predicate are exact.
+///  Underflow: a value with exponent >= lo is a multiple of 2^(lo-52), and so are differences
+///   and their tails; products of Degree such factors, every expansion component (two_sum and
+///   two_product of multiples of 2^k give multiples of 2^k) and every rounded value of stage C
+///   are multiples of g = 2^(Degree (lo-52)), hence 0 or >= g. We want g >= 2^(-1022+128): then
+///   every nonzero intermediate is normal, even the bounds (constants >= 2^-110) times the
+///   permanent, so the relative error bounds and the error-free transformations hold.
+///  Overflow: |differences| < 2^(hi+2); the determinant's terms, their sums and the permanent
+///   stay below 2^(Degree (hi+2) + 8) (at most 72 terms, insphere); Dekker's split multiplies by
+///   2^27 + 1 < 2^28; all of it must stay below 2^1023.
+template <int Degree>
+struct exponent_window {
+  static constexpr int lo = 52 - (1022 - 128) / Degree;
+  static constexpr int hi = (1023 - 8 - 28) / Degree - 2;
+  static_assert(Degree * (lo - 52) >= -1022 + 128, "underflow margin");
+  static_assert(Degree * (hi + 2) + 8 + 28 <= 1023, "overflow margin");
+};
+
+/// True when every value is zero or has a binary exponent in exponent_window<Degree>.
 template <int Degree>
 bool safe_exponent_range(std::initializer_list<double> values) noexcept {
-  constexpr int lo = 52 - 1022 / Degree + 1;
-  constexpr int hi = (1023 - 8) / Degree - 3;
+  // Biased field bounds; zero (field 0) is fine, so test v != 0 separately.
+  constexpr int lo = exponent_window<Degree>::lo + 1023;
+  constexpr int hi = exponent_window<Degree>::hi + 1023;
   for (double v : values) {
-    if (v == 0) continue;
-    const int e = exponent_field(v) - 1023;
-    if (e < lo || e > hi) return false;
+    const int e = exponent_field(v);
+    if (v != 0 && (e < lo || e > hi)) return false;
   }
   return true;
 }
@@ -50,30 +82,247 @@ inline void report(AdaptiveStage* stage, AdaptiveStage s) noexcept {
   if (stage) *stage = s;
 }
 
-// Until the expansion stages land, every call that leaves the filter is settled exactly by the
-// big-number stage (correct for every finite input, only slower).
-inline Sign orient2d_exact(const Point2& a, const Point2& b, const Point2& c,
-                           AdaptiveStage* stage) noexcept {
-  report(stage, AdaptiveStage::big_number);
-  return ExactKernel<DefaultExactInteger>::orient2d(a, b, c);
+/// The certain-sign exit test every stage ends with.
+inline bool decided(double det, double bound) noexcept { return det >= bound || -det >= bound; }
+
+/// Sign of an expansion without zero elimination: its largest nonzero component.
+inline Sign top_sign(const double* e, int n) noexcept {
+  for (int i = n - 1; i >= 0; --i)
+    if (e[i] != 0) return sign_of(e[i]);
+  return Sign::zero;
 }
 
-inline Sign incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
-                           AdaptiveStage* stage) noexcept {
-  report(stage, AdaptiveStage::big_number);
-  return ExactKernel<DefaultExactInteger>::incircle(a, b, c, d);
+template <int N>
+Sign exact_sign(const expansion::Expansion<N>& e) noexcept {
+  return sign_of(e.most_significant());
 }
 
-inline Sign orient3d_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
-                           AdaptiveStage* stage) noexcept {
-  report(stage, AdaptiveStage::big_number);
-  return ExactKernel<DefaultExactInteger>::orient3d(a, b, c, d);
+/// A 2x2 minor x1*y2 - x2*y1 of rounded values as a 4-component expansion (stage B).
+inline expansion::Expansion<4> minor2(double x1, double y2, double x2, double y1) noexcept {
+  expansion::Expansion<4> m;
+  double l1, l0, r1, r0;
+  expansion::two_product(x1, y2, l1, l0);
+  expansion::two_product(x2, y1, r1, r0);
+  expansion::two_two_diff(l1, l0, r1, r0, m.c);
+  m.size = 4;
+  return m;
 }
 
-inline Sign compare_distance_exact(const Point2& o, const Point2& p, const Point2& q,
-                                   AdaptiveStage* stage) noexcept {
-  report(stage, AdaptiveStage::big_number);
-  return ExactKernel<DefaultExactInteger>::compare_distance(o, p, q);
+// ---- orient2d ------------------------------------------------------------------------------------
+
+SWEEPCIRCLE_NOINLINE inline Sign orient2d_adapt(const Point2& a, const Point2& b, const Point2& c,
+                                                AdaptiveStage* stage) noexcept {
+  using namespace expansion;
+  if (!safe_exponent_range<2>({a.x, a.y, b.x, b.y, c.x, c.y})) {
+    report(stage, AdaptiveStage::big_number);
+    return ExactKernel<DefaultExactInteger>::orient2d(a, b, c);
+  }
+  report(stage, AdaptiveStage::expansion);
+  const double acx = a.x - c.x, bcx = b.x - c.x, acy = a.y - c.y, bcy = b.y - c.y;
+
+  // Stage B
+  double l1, l0, r1, r0, B[4];
+  two_product(acx, bcy, l1, l0);
+  two_product(acy, bcx, r1, r0);
+  two_two_diff(l1, l0, r1, r0, B);
+  const double detsum = std::fabs(l1) + std::fabs(r1);
+  double det = ((B[0] + B[1]) + B[2]) + B[3];
+  double bound = error_bounds::orient2d_b * detsum;
+  if (decided(det, bound)) return sign_of(det);
+  const double acxt = two_diff_tail(a.x, c.x, acx), bcxt = two_diff_tail(b.x, c.x, bcx);
+  const double acyt = two_diff_tail(a.y, c.y, acy), bcyt = two_diff_tail(b.y, c.y, bcy);
+  if (acxt == 0 && acyt == 0 && bcxt == 0 && bcyt == 0) return top_sign(B, 4);
+
+  // Stage C
+  bound = error_bounds::orient2d_c * detsum + error_bounds::result * std::fabs(det);
+  det += (acx * bcyt + bcy * acxt) - (acy * bcxt + bcx * acyt);
+  if (decided(det, bound)) return sign_of(det);
+
+  // Stage D: B plus the three tail products, exactly.
+  double u[4], s1, s0, t1, t0;
+  double C1[8], C2[12], D[16];
+  two_product(acxt, bcy, s1, s0);
+  two_product(acyt, bcx, t1, t0);
+  two_two_diff(s1, s0, t1, t0, u);
+  const int c1 = raw::sum(4, B, 4, u, C1);
+  two_product(acx, bcyt, s1, s0);
+  two_product(acy, bcxt, t1, t0);
+  two_two_diff(s1, s0, t1, t0, u);
+  const int c2 = raw::sum(c1, C1, 4, u, C2);
+  two_product(acxt, bcyt, s1, s0);
+  two_product(acyt, bcxt, t1, t0);
+  two_two_diff(s1, s0, t1, t0, u);
+  const int dl = raw::sum(c2, C2, 4, u, D);
+  return sign_of(D[dl - 1]);
+}
+
+// ---- incircle ------------------------------------------------------------------------------------
+
+/// Stage D of incircle: the determinant of the exact differences, as one expansion.
+SWEEPCIRCLE_NOINLINE inline Sign incircle_expansion_exact(const Point2& a, const Point2& b,
+                                                          const Point2& c,
+                                                          const Point2& d) noexcept {
+  using namespace expansion;
+  const auto adx = difference(a.x, d.x), bdx = difference(b.x, d.x), cdx = difference(c.x, d.x);
+  const auto ady = difference(a.y, d.y), bdy = difference(b.y, d.y), cdy = difference(c.y, d.y);
+  const auto alift = adx * adx + ady * ady;
+  const auto blift = bdx * bdx + bdy * bdy;
+  const auto clift = cdx * cdx + cdy * cdy;
+  const auto bc = bdx * cdy - cdx * bdy;
+  const auto ca = cdx * ady - adx * cdy;
+  const auto ab = adx * bdy - bdx * ady;
+  return exact_sign((alift * bc + blift * ca) + clift * ab);
+}
+
+SWEEPCIRCLE_NOINLINE inline Sign incircle_adapt(const Point2& a, const Point2& b, const Point2& c,
+                                                const Point2& d, AdaptiveStage* stage) noexcept {
+  using namespace expansion;
+  if (!safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y})) {
+    report(stage, AdaptiveStage::big_number);
+    return ExactKernel<DefaultExactInteger>::incircle(a, b, c, d);
+  }
+  report(stage, AdaptiveStage::expansion);
+  const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+  const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+
+  // Stage B
+  const auto bc = minor2(bdx, cdy, cdx, bdy);
+  const auto ca = minor2(cdx, ady, adx, cdy);
+  const auto ab = minor2(adx, bdy, bdx, ady);
+  const auto adet = (bc * adx) * adx + (bc * ady) * ady;
+  const auto bdet = (ca * bdx) * bdx + (ca * bdy) * bdy;
+  const auto cdet = (ab * cdx) * cdx + (ab * cdy) * cdy;
+  const auto fin = (adet + bdet) + cdet;
+  double det = fin.estimate();
+  const double alift = adx * adx + ady * ady, blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double permanent = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * alift +
+                           (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * blift +
+                           (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * clift;
+  double bound = error_bounds::incircle_b * permanent;
+  if (decided(det, bound)) return sign_of(det);
+  const double adxt = two_diff_tail(a.x, d.x, adx), bdxt = two_diff_tail(b.x, d.x, bdx);
+  const double cdxt = two_diff_tail(c.x, d.x, cdx), adyt = two_diff_tail(a.y, d.y, ady);
+  const double bdyt = two_diff_tail(b.y, d.y, bdy), cdyt = two_diff_tail(c.y, d.y, cdy);
+  if (adxt == 0 && bdxt == 0 && cdxt == 0 && adyt == 0 && bdyt == 0 && cdyt == 0)
+    return exact_sign(fin);
+
+  // Stage C: first-order terms in the tails.
+  bound = error_bounds::incircle_c * permanent + error_bounds::result * std::fabs(det);
+  det += ((adx * adx + ady * ady) * ((bdx * cdyt + cdy * bdxt) - (bdy * cdxt + cdx * bdyt)) +
+          2.0 * (adx * adxt + ady * adyt) * (bdx * cdy - bdy * cdx)) +
+         ((bdx * bdx + bdy * bdy) * ((cdx * adyt + ady * cdxt) - (cdy * adxt + adx * cdyt)) +
+          2.0 * (bdx * bdxt + bdy * bdyt) * (cdx * ady - cdy * adx)) +
+         ((cdx * cdx + cdy * cdy) * ((adx * bdyt + bdy * adxt) - (ady * bdxt + bdx * adyt)) +
+          2.0 * (cdx * cdxt + cdy * cdyt) * (adx * bdy - ady * bdx));
+  if (decided(det, bound)) return sign_of(det);
+
+  // Stage D
+  return incircle_expansion_exact(a, b, c, d);
+}
+
+// ---- orient3d ------------------------------------------------------------------------------------
+
+SWEEPCIRCLE_NOINLINE inline Sign orient3d_expansion_exact(const Point3& a, const Point3& b,
+                                                          const Point3& c,
+                                                          const Point3& d) noexcept {
+  using namespace expansion;
+  const auto adx = difference(a.x, d.x), bdx = difference(b.x, d.x), cdx = difference(c.x, d.x);
+  const auto ady = difference(a.y, d.y), bdy = difference(b.y, d.y), cdy = difference(c.y, d.y);
+  const auto adz = difference(a.z, d.z), bdz = difference(b.z, d.z), cdz = difference(c.z, d.z);
+  const auto bc = bdx * cdy - cdx * bdy;
+  const auto ca = cdx * ady - adx * cdy;
+  const auto ab = adx * bdy - bdx * ady;
+  return exact_sign((bc * adz + ca * bdz) + ab * cdz);
+}
+
+SWEEPCIRCLE_NOINLINE inline Sign orient3d_adapt(const Point3& a, const Point3& b, const Point3& c,
+                                                const Point3& d, AdaptiveStage* stage) noexcept {
+  using namespace expansion;
+  if (!safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z})) {
+    report(stage, AdaptiveStage::big_number);
+    return ExactKernel<DefaultExactInteger>::orient3d(a, b, c, d);
+  }
+  report(stage, AdaptiveStage::expansion);
+  const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+  const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+  const double adz = a.z - d.z, bdz = b.z - d.z, cdz = c.z - d.z;
+
+  // Stage B
+  const auto bc = minor2(bdx, cdy, cdx, bdy);
+  const auto ca = minor2(cdx, ady, adx, cdy);
+  const auto ab = minor2(adx, bdy, bdx, ady);
+  const auto fin = (bc * adz + ca * bdz) + ab * cdz;
+  double det = fin.estimate();
+  const double permanent = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * std::fabs(adz) +
+                           (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * std::fabs(bdz) +
+                           (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * std::fabs(cdz);
+  double bound = error_bounds::orient3d_b * permanent;
+  if (decided(det, bound)) return sign_of(det);
+  const double adxt = two_diff_tail(a.x, d.x, adx), bdxt = two_diff_tail(b.x, d.x, bdx);
+  const double cdxt = two_diff_tail(c.x, d.x, cdx), adyt = two_diff_tail(a.y, d.y, ady);
+  const double bdyt = two_diff_tail(b.y, d.y, bdy), cdyt = two_diff_tail(c.y, d.y, cdy);
+  const double adzt = two_diff_tail(a.z, d.z, adz), bdzt = two_diff_tail(b.z, d.z, bdz);
+  const double cdzt = two_diff_tail(c.z, d.z, cdz);
+  if (adxt == 0 && bdxt == 0 && cdxt == 0 && adyt == 0 && bdyt == 0 && cdyt == 0 && adzt == 0 &&
+      bdzt == 0 && cdzt == 0)
+    return exact_sign(fin);
+
+  // Stage C
+  bound = error_bounds::orient3d_c * permanent + error_bounds::result * std::fabs(det);
+  det += (adz * ((bdx * cdyt + cdy * bdxt) - (bdy * cdxt + cdx * bdyt)) +
+          adzt * (bdx * cdy - bdy * cdx)) +
+         (bdz * ((cdx * adyt + ady * cdxt) - (cdy * adxt + adx * cdyt)) +
+          bdzt * (cdx * ady - cdy * adx)) +
+         (cdz * ((adx * bdyt + bdy * adxt) - (ady * bdxt + bdx * adyt)) +
+          cdzt * (adx * bdy - ady * bdx));
+  if (decided(det, bound)) return sign_of(det);
+
+  // Stage D
+  return orient3d_expansion_exact(a, b, c, d);
+}
+
+// ---- insphere ------------------------------------------------------------------------------------
+
+/// Stage B of insphere (its exact value when the differences are exact); `permanent` is the
+/// filter's. Returns false when neither decides, leaving `out` unset.
+SWEEPCIRCLE_NOINLINE inline bool insphere_stage_b(const Point3& a, const Point3& b, const Point3& c,
+                                                  const Point3& d, const Point3& e,
+                                                  double permanent, Sign& out) noexcept {
+  using namespace expansion;
+  const double aex = a.x - e.x, bex = b.x - e.x, cex = c.x - e.x, dex = d.x - e.x;
+  const double aey = a.y - e.y, bey = b.y - e.y, cey = c.y - e.y, dey = d.y - e.y;
+  const double aez = a.z - e.z, bez = b.z - e.z, cez = c.z - e.z, dez = d.z - e.z;
+  const auto ab = minor2(aex, bey, bex, aey);
+  const auto bc = minor2(bex, cey, cex, bey);
+  const auto cd = minor2(cex, dey, dex, cey);
+  const auto da = minor2(dex, aey, aex, dey);
+  const auto ac = minor2(aex, cey, cex, aey);
+  const auto bd = minor2(bex, dey, dex, bey);
+  const auto abc = (bc * aez - ac * bez) + ab * cez;
+  const auto bcd = (cd * bez - bd * cez) + bc * dez;
+  const auto cda = (da * cez + ac * dez) + cd * aez;
+  const auto dab = (ab * dez + bd * aez) + da * bez;
+  auto lift = [](double x, double y, double z) {
+    return (product(x, x) + product(y, y)) + product(z, z);
+  };
+  const auto alift = lift(aex, aey, aez), blift = lift(bex, bey, bez);
+  const auto clift = lift(cex, cey, cez), dlift = lift(dex, dey, dez);
+  const auto fin = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+  const double det = fin.estimate();
+  if (decided(det, error_bounds::insphere_b * permanent)) {
+    out = sign_of(det);
+    return true;
+  }
+  const double tails[12] = {
+      two_diff_tail(a.x, e.x, aex), two_diff_tail(b.x, e.x, bex), two_diff_tail(c.x, e.x, cex),
+      two_diff_tail(d.x, e.x, dex), two_diff_tail(a.y, e.y, aey), two_diff_tail(b.y, e.y, bey),
+      two_diff_tail(c.y, e.y, cey), two_diff_tail(d.y, e.y, dey), two_diff_tail(a.z, e.z, aez),
+      two_diff_tail(b.z, e.z, bez), two_diff_tail(c.z, e.z, cez), two_diff_tail(d.z, e.z, dez)};
+  for (double t : tails)
+    if (t != 0) return false;
+  out = exact_sign(fin);
+  return true;
 }
 
 /// insphere's filter needs the range guard up front: an underflowed degree-3 minor is multiplied
@@ -119,9 +368,30 @@ inline Sign insphere_filtered(const Point3& a, const Point3& b, const Point3& c,
       report(stage, AdaptiveStage::filter);
       return Sign::negative;
     }
+    Sign s;
+    if (insphere_stage_b(a, b, c, d, e, permanent, s)) {
+      report(stage, AdaptiveStage::expansion);
+      return s;
+    }
   }
   report(stage, AdaptiveStage::big_number);
   return ExactKernel<DefaultExactInteger>::insphere(a, b, c, d, e);
+}
+
+// ---- compare_distance ----------------------------------------------------------------------------
+
+SWEEPCIRCLE_NOINLINE inline Sign compare_distance_adapt(const Point2& o, const Point2& p,
+                                                        const Point2& q,
+                                                        AdaptiveStage* stage) noexcept {
+  using namespace expansion;
+  if (!safe_exponent_range<2>({o.x, o.y, p.x, p.y, q.x, q.y})) {
+    report(stage, AdaptiveStage::big_number);
+    return ExactKernel<DefaultExactInteger>::compare_distance(o, p, q);
+  }
+  report(stage, AdaptiveStage::expansion);
+  const auto pox = difference(p.x, o.x), poy = difference(p.y, o.y);
+  const auto qox = difference(q.x, o.x), qoy = difference(q.y, o.y);
+  return exact_sign((pox * pox + poy * poy) - (qox * qox + qoy * qoy));
 }
 
 }  // namespace detail

@@ -1,0 +1,190 @@
+// The adaptive ladder: every stage of every predicate is reached (asserted through Counting), the
+// expansion arithmetic is exact, and safe_exponent_range's window is what its proof needs.
+#include <gtest/gtest.h>
+
+#include <sweepcircle/expansion.h>
+
+#include "kernel_test_support.h"
+
+namespace {
+
+using namespace kt;
+using sc::AdaptiveStage;
+using sc::Predicate;
+using Rational = sc::DefaultExactRational;
+
+template <int N>
+Rational value(const sc::expansion::Expansion<N>& e) {
+  Rational s = 0;
+  for (int i = 0; i < e.size; ++i) s += sc::detail::exact_rational<Rational>(e.c[i]);
+  return s;
+}
+Rational exact(double v) { return sc::detail::exact_rational<Rational>(v); }
+
+/// A double with a random exponent in [-range, range]; the default keeps degree-4 products (and
+/// their roundoff) far from overflow and underflow.
+double moderate(Rng& rng, int range = 100) {
+  const double m = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+  return std::ldexp(m, std::uniform_int_distribution<int>(-range, range)(rng));
+}
+
+TEST(Expansion, ErrorFreeTransformationsAreExact) {
+  namespace ex = sc::expansion;
+  Rng rng(21);
+  for (int i = 0; i < cases(20000); ++i) {
+    const double a = moderate(rng, 400), b = moderate(rng, 400);
+    double x, y;
+    ex::two_sum(a, b, x, y);
+    ASSERT_EQ(exact(x) + exact(y), exact(a) + exact(b));
+    ASSERT_EQ(x, a + b);
+    ex::two_diff(a, b, x, y);
+    ASSERT_EQ(exact(x) + exact(y), exact(a) - exact(b));
+    ASSERT_EQ(y, ex::two_diff_tail(a, b, x));
+    ex::two_product(a, b, x, y);
+    ASSERT_EQ(exact(x) + exact(y), exact(a) * exact(b));
+    ASSERT_EQ(x, a * b);
+  }
+}
+
+TEST(Expansion, SumScaleProductAndCompressAreExactAndNonoverlapping) {
+  namespace ex = sc::expansion;
+  Rng rng(22);
+  for (int i = 0; i < cases(3000); ++i) {
+    // Expansions built from sums of a few products (values with cancellation).
+    auto build = [&] {
+      ex::Expansion<2> p = ex::product(moderate(rng), moderate(rng));
+      auto q = ex::product(p.most_significant(), -1.0) + ex::difference(moderate(rng), moderate(rng));
+      return p + q;  // Expansion<6>
+    };
+    const auto e = build(), f = build();
+    const double b = moderate(rng);
+    const auto s = e + f;
+    const auto d = e - f;
+    const auto m = e * f;
+    const auto k = e * b;
+    ASSERT_EQ(value(s), value(e) + value(f));
+    ASSERT_EQ(value(d), value(e) - value(f));
+    ASSERT_EQ(value(m), value(e) * value(f));
+    ASSERT_EQ(value(k), value(e) * exact(b));
+    auto c = m;
+    ex::compress(c);
+    ASSERT_EQ(value(c), value(m));
+    ASSERT_LE(c.size, m.size);
+    // Zero elimination: no zero component unless the value is zero; increasing magnitudes;
+    // the sign is the largest component's.
+    for (int j = 0; j + 1 < m.size; ++j) {
+      ASSERT_NE(m.c[j], 0.0);
+      ASSERT_LT(std::fabs(m.c[j]), std::fabs(m.c[j + 1]));
+    }
+    ASSERT_EQ(sc::expansion::sign(m), value(m).sign());
+  }
+}
+
+TEST(SafeExponentRange, WindowsMatchTheirDerivation) {
+  using sc::detail::exponent_window;
+  // Smallest grid 2^(d (lo - 52)) stays >= 2^-894 and the largest magnitude below 2^1023.
+  EXPECT_EQ(exponent_window<2>::lo, -395);
+  EXPECT_EQ(exponent_window<4>::lo, -171);
+  EXPECT_EQ(exponent_window<5>::lo, -126);
+  EXPECT_LE(5 * (exponent_window<5>::hi + 2) + 36, 1023);
+  EXPECT_TRUE(sc::detail::safe_exponent_range<4>({0.0, -0.0, 1.0, 0x1p-171, -0x1p244}));
+  EXPECT_FALSE(sc::detail::safe_exponent_range<4>({0x1p-172}));
+  EXPECT_FALSE(sc::detail::safe_exponent_range<4>({0x1p245}));
+  EXPECT_FALSE(sc::detail::safe_exponent_range<2>({std::numeric_limits<double>::denorm_min()}));
+  EXPECT_FALSE(sc::detail::safe_exponent_range<2>({std::numeric_limits<double>::max()}));
+}
+
+// ---- every stage of every predicate is reached, and right ---------------------------------------
+
+struct StageCase {
+  std::array<sc::Point3, 5> p;  // planar predicates use x, y
+  AdaptiveStage want;
+};
+
+sc::Point2 xy(const sc::Point3& p) { return {p.x, p.y}; }
+
+/// Runs every predicate on the case through Counting<AdaptiveKernel>, checks against the oracle.
+void run(sc::Counting<sc::AdaptiveKernel>& k, const std::array<sc::Point3, 5>& p) {
+  const sc::Point2 a = xy(p[0]), b = xy(p[1]), c = xy(p[2]), d = xy(p[3]);
+  ASSERT_EQ(k.orient2d(a, b, c), Oracle::orient2d(a, b, c)) << show(p);
+  ASSERT_EQ(k.incircle(a, b, c, d), Oracle::incircle(a, b, c, d)) << show(p);
+  ASSERT_EQ(k.compare_distance(a, b, c), Oracle::compare_distance(a, b, c)) << show(p);
+  ASSERT_EQ(k.orient3d(p[0], p[1], p[2], p[3]), Oracle::orient3d(p[0], p[1], p[2], p[3])) << show(p);
+  ASSERT_EQ(k.insphere(p[0], p[1], p[2], p[3], p[4]), Oracle::insphere(p[0], p[1], p[2], p[3], p[4]))
+      << show(p);
+}
+
+std::array<sc::Point3, 5> scaled(std::array<sc::Point3, 5> p, double s) {
+  for (auto& q : p) q = {q.x * s, q.y * s, q.z * s};
+  return p;
+}
+
+TEST(StageCoverage, EveryStageOfEveryPredicateIsReached) {
+  sc::Counting<sc::AdaptiveKernel> k;
+  Rng rng(23);
+  // Filter: random points.
+  for (int i = 0; i < 50; ++i) {
+    std::array<sc::Point3, 5> p;
+    std::uniform_real_distribution<double> u(0, 1);
+    for (auto& q : p) q = {u(rng), u(rng), u(rng)};
+    run(k, p);
+  }
+  // Expansion: exactly degenerate integer points (collinear in x, y; coplanar; cocircular in the
+  // first four, cospherical), and exactly degenerate points whose differences are inexact
+  // (on y = x and z = x with coordinates of mixed magnitude), which get past stage C.
+  const std::array<sc::Point3, 5> degenerate{
+      {{3, 0, 0}, {0, 3, 0}, {-3, 0, 0}, {0, -3, 0}, {0, 0, 3}}};
+  const std::array<sc::Point3, 5> collinear{{{1, 1, 1}, {2, 2, 2}, {3, 3, 3}, {4, 4, 4}, {7, 7, 7}}};
+  const std::array<sc::Point3, 5> equidistant{{{1, 1, 0}, {4, 5, 0}, {6, 1, 0}, {1, 6, 0}, {5, 4, 0}}};
+  run(k, degenerate);
+  run(k, collinear);
+  run(k, equidistant);
+  for (int i = 0; i < 200; ++i) {
+    std::array<sc::Point3, 5> p;
+    for (auto& q : p) {
+      const double x = moderate(rng) * 1e-100 + std::uniform_real_distribution<double>(-1, 1)(rng);
+      const double y = std::uniform_real_distribution<double>(-1, 1)(rng);
+      q = {x, (i % 2) ? x : y, x};
+    }
+    run(k, p);
+  }
+  // Big numbers: the same degenerate shapes scaled out of the safe windows (subnormal, huge).
+  run(k, scaled(degenerate, 0x1p-1070));
+  run(k, scaled(collinear, 0x1p-1070));
+  run(k, scaled(degenerate, 0x1p1000));
+  run(k, scaled(collinear, 0x1p1000));
+  ASSERT_FALSE(HasFatalFailure());
+
+  const auto& n = k.counts();
+  for (Predicate p : {Predicate::orient2d, Predicate::incircle, Predicate::compare_distance,
+                      Predicate::orient3d, Predicate::insphere}) {
+    std::uint64_t total = 0;
+    for (AdaptiveStage s : {AdaptiveStage::filter, AdaptiveStage::expansion, AdaptiveStage::big_number}) {
+      EXPECT_GT(n.stage(p, s), 0u) << sc::predicate_name(p) << " never settled by "
+                                   << sc::adaptive_stage_name(s);
+      total += n.stage(p, s);
+    }
+    EXPECT_EQ(total, n[p]) << sc::predicate_name(p);
+  }
+}
+
+TEST(StageCoverage, StagedOverloadsAgreeWithPlainOnes) {
+  Rng rng(24);
+  for (int i = 0; i < cases(500); ++i) {
+    const auto p = near_circle(rng, i % 3);
+    AdaptiveStage s;
+    ASSERT_EQ(sc::AdaptiveKernel::incircle(p[0], p[1], p[2], p[3], s),
+              sc::AdaptiveKernel::incircle(p[0], p[1], p[2], p[3]));
+    ASSERT_EQ(sc::AdaptiveKernel::orient2d(p[0], p[1], p[2], s),
+              sc::AdaptiveKernel::orient2d(p[0], p[1], p[2]));
+  }
+}
+
+TEST(StageCoverage, CountingOverANonStagedKernelCountsCallsOnly) {
+  sc::Counting<sc::FloatKernel> k;
+  k.orient2d({0, 0}, {1, 0}, {0, 1});
+  EXPECT_EQ(k.counts()[Predicate::orient2d], 1u);
+  EXPECT_EQ(k.counts().stage(Predicate::orient2d, AdaptiveStage::filter), 0u);
+}
+
+}  // namespace
