@@ -65,6 +65,23 @@ foreach(predicate orient2d incircle orient3d insphere compare_distance)
   sweepcircle_add_fuzzer(${predicate} SOURCES ${predicate}.cpp LIBS sweepcircle::kernel)
 endforeach()
 
+# The triangulation target, once triangulate() and verify() exist.
+set(_tri_include ${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle)
+if(EXISTS ${_tri_include}/triangulation.h AND EXISTS ${_tri_include}/verify_impl.h)
+  sweepcircle_add_fuzzer(triangulation SOURCES triangulation.cpp LIBS sweepcircle::triangulation)
+  if(CGAL_FOUND AND SWEEPCIRCLE_FUZZ_CGAL)
+    target_link_libraries(fuzz_triangulation PRIVATE CGAL::CGAL)
+    target_compile_definitions(fuzz_triangulation PRIVATE SWEEPCIRCLE_FUZZ_HAVE_CGAL=1)
+  endif()
+endif()
+
+# The command-line tool's readers, compiled into the target itself so that they carry the
+# target's instrumentation and sanitizers.
+if(DEFINED SWEEPCIRCLE_IO_SOURCES AND DEFINED SWEEPCIRCLE_IO_INCLUDE_DIR)
+  sweepcircle_add_fuzzer(parsers SOURCES parsers.cpp ${SWEEPCIRCLE_IO_SOURCES} LIBS sweepcircle::kernel)
+  target_include_directories(fuzz_parsers PRIVATE ${SWEEPCIRCLE_IO_INCLUDE_DIR})
+endif()
+
 # All fuzzers at once: cmake --build B --target fuzzers
 add_custom_target(fuzzers)
 foreach(name ${SWEEPCIRCLE_FUZZ_TARGETS})

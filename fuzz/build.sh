@@ -8,6 +8,6 @@ cxx=${CXX:-$(command -v clang++-14 || command -v clang++)}
 mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSWEEPCIRCLE_FUZZ=ON -DSWEEPCIRCLE_WERROR=ON -DSWEEPCIRCLE_BUILD_TESTS=OFF \
-  -DSWEEPCIRCLE_BUILD_TOOLS=OFF -DSWEEPCIRCLE_BUILD_BENCH=OFF > "$build/configure.log" 2>&1 ||
+  -DSWEEPCIRCLE_BUILD_TOOLS=ON -DSWEEPCIRCLE_BUILD_BENCH=OFF > "$build/configure.log" 2>&1 ||
   { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" --target fuzzers -j "${JOBS:-2}"

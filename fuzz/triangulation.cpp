@@ -1,0 +1,216 @@
+// Fuzz target: triangulate() on hostile point sets.
+//
+// Aborts (printing the points in hex) when
+//   - triangulate throws anything but InvalidInputError, or throws it for finite input, or does
+//     not throw it for non-finite input, or names the wrong point;
+//   - verify() rejects the result;
+//   - AdaptiveKernel and ExactKernel<> give different triangle sets (inputs up to exact_limit
+//     points: the exact kernel is slow);
+//   - the reversed input gives a different triangle set (the output is canonical);
+//   - CGAL's Delaunay_triangulation_2<Epick> gives a different triangle set (when built with
+//     CGAL; compared by vertex coordinates, so duplicates merge the same way in both).
+//
+// Input: byte 0 chooses the point-set mode, bytes 1-2 the point count (up to max_points), the
+// rest feeds the mode (fuzz_input.h's ByteReader pads with zeros).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <vector>
+
+#include <sweepcircle/triangulation.h>
+#include <sweepcircle/verify.h>
+
+#include "fuzz_input.h"
+
+#if SWEEPCIRCLE_FUZZ_HAVE_CGAL
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#endif
+
+namespace {
+
+using sweepcircle::Point2;
+using sweepcircle::fuzz::ByteReader;
+
+constexpr std::size_t max_points = 3000;
+constexpr std::size_t exact_limit = 200;
+
+using Triangle = std::array<Point2, 3>;
+
+bool less(const Point2& a, const Point2& b) { return sweepcircle::lexicographically_less(a, b); }
+
+/// A triangle by its coordinates, rotated (orientation kept) so the smallest vertex comes first.
+Triangle normalized(Point2 a, Point2 b, Point2 c) {
+  if (less(b, a) && !less(c, b)) return {b, c, a};
+  if (less(c, a) && less(c, b)) return {c, a, b};
+  return {a, b, c};
+}
+
+bool triangle_less(const Triangle& s, const Triangle& t) {
+  for (int k = 0; k < 3; ++k) {
+    if (less(s[k], t[k])) return true;
+    if (less(t[k], s[k])) return false;
+  }
+  return false;
+}
+
+bool same(const std::vector<Triangle>& s, const std::vector<Triangle>& t) {
+  if (s.size() != t.size()) return false;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (s[i][k] != t[i][k]) return false;
+  return true;
+}
+
+std::vector<Triangle> triangle_set(const std::vector<Point2>& p, const sweepcircle::Triangulation& t) {
+  std::vector<Triangle> out;
+  for (std::size_t i = 0; i + 2 < t.triangles.size(); i += 3)
+    out.push_back(normalized(p[t.triangles[i]], p[t.triangles[i + 1]], p[t.triangles[i + 2]]));
+  std::sort(out.begin(), out.end(), triangle_less);
+  return out;
+}
+
+[[noreturn]] void fail(const std::vector<Point2>& p, const char* what, const std::string& detail = {}) {
+  std::fprintf(stderr, "sweepcircle fuzz: triangulation: %s\n%s\n%zu points (x y as %%a, bits):\n",
+               what, detail.c_str(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    std::fprintf(stderr, "  %zu %a %a  0x%016llx 0x%016llx\n", i, p[i].x, p[i].y,
+                 static_cast<unsigned long long>(sweepcircle::fuzz::bits_of(p[i].x)),
+                 static_cast<unsigned long long>(sweepcircle::fuzz::bits_of(p[i].y)));
+  std::fflush(stderr);
+  std::abort();
+}
+
+/// Bytes -> points. Modes: raw doubles; a coarse lattice (collinear and cocircular subsets,
+/// repeats); a tilted grid; a few points repeated many times; points on one lattice circle.
+std::vector<Point2> decode_points(const std::uint8_t* data, std::size_t size) {
+  ByteReader in(data, size);
+  const int mode = in.u8() % 5;
+  std::size_t n = in.u16() % (max_points + 1);
+  std::vector<Point2> p;
+  switch (mode) {
+    case 0: {  // raw IEEE bits, as many points as there are bytes for
+      n = std::min(n, in.remaining() / 16);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x = in.raw_double();
+        p.push_back({x, in.raw_double()});
+      }
+      break;
+    }
+    case 1: {  // coarse lattice k x k, at a scale 2^e from subnormal to huge, common offset
+      const int k = 2 + in.u8() % 15;
+      const double scale = sweepcircle::fuzz::scale_factor(in);
+      const bool offset_on = in.u8() & 1;
+      const double ox = offset_on ? sweepcircle::fuzz::with_exponent(in, in.u16()) : 0.0;
+      const double oy = offset_on ? sweepcircle::fuzz::with_exponent(in, in.u16()) : 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const int x = in.u8() % k, y = in.u8() % k;
+        p.push_back({ox + x * scale, oy + y * scale});
+      }
+      break;
+    }
+    case 2: {  // a grid rotated by a random angle (rounded: nearly collinear/cocircular rows)
+      const int m = 2 + in.u8() % 40;
+      const double angle = in.unit(0.0, 6.283185307179586);
+      const double scale = std::ldexp(1.0, static_cast<int>(in.u8() % 64) - 32);
+      const double c = std::cos(angle) * scale, s = std::sin(angle) * scale;
+      n = std::min<std::size_t>(n, static_cast<std::size_t>(m) * m);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x = static_cast<double>(i % m), y = static_cast<double>(i / m);
+        p.push_back({c * x - s * y, s * x + c * y});
+      }
+      break;
+    }
+    case 3: {  // few distinct points, many copies
+      std::vector<Point2> distinct(1 + in.u8() % 8);
+      for (auto& q : distinct) q = {static_cast<double>(in.s8()), static_cast<double>(in.s8())};
+      for (std::size_t i = 0; i < n; ++i) p.push_back(distinct[in.u8() % distinct.size()]);
+      break;
+    }
+    default: {  // points of one integer circle (exactly cocircular), plus a few inside/outside
+      const long r2 = sweepcircle::fuzz::detail::circle_radii2[in.u8() % 9];
+      const auto circle = sweepcircle::fuzz::detail::circle_lattice(r2);
+      const double scale = sweepcircle::fuzz::scale_factor(in);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint8_t b = in.u8();
+        const auto& q = circle[b % circle.size()];
+        const double x = b >= 240 ? in.s8() : static_cast<double>(q[0]);
+        const double y = b >= 240 ? in.s8() : static_cast<double>(q[1]);
+        p.push_back({x * scale, y * scale});
+      }
+      break;
+    }
+  }
+  return p;
+}
+
+#if SWEEPCIRCLE_FUZZ_HAVE_CGAL
+std::vector<Triangle> cgal_triangle_set(const std::vector<Point2>& p) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<K::Point_2> q;
+  q.reserve(p.size());
+  for (const auto& v : p) q.emplace_back(v.x, v.y);
+  CGAL::Delaunay_triangulation_2<K> dt(q.begin(), q.end());
+  std::vector<Triangle> out;
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+    const auto& a = f->vertex(0)->point();
+    const auto& b = f->vertex(1)->point();
+    const auto& c = f->vertex(2)->point();
+    out.push_back(normalized({a.x(), a.y()}, {b.x(), b.y()}, {c.x(), c.y()}));
+  }
+  std::sort(out.begin(), out.end(), triangle_less);
+  return out;
+}
+#endif
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace sweepcircle;
+  const std::vector<Point2> p = decode_points(data, size);
+  const auto first_bad = std::find_if(p.begin(), p.end(), [](const Point2& q) {
+    return !std::isfinite(q.x) || !std::isfinite(q.y);
+  });
+
+  Triangulation t;
+  try {
+    t = triangulate<AdaptiveKernel>(p.data(), p.size());
+  } catch (const InvalidInputError& e) {
+    if (first_bad == p.end()) fail(p, "InvalidInputError on finite input", e.what());
+    if (e.index() != static_cast<std::size_t>(first_bad - p.begin()))
+      fail(p, "InvalidInputError names the wrong point", e.what());
+    return 0;
+  } catch (const std::exception& e) {
+    fail(p, "unexpected exception", e.what());
+  } catch (...) {
+    fail(p, "unexpected non-standard exception");
+  }
+  if (first_bad != p.end()) fail(p, "non-finite input accepted");
+
+  const VerifyReport report = verify(p.data(), p.size(), t);
+  if (!report.ok()) fail(p, "verify failed", report.summary());
+
+  const std::vector<Triangle> triangles = triangle_set(p, t);
+  try {
+    const std::vector<Point2> reversed(p.rbegin(), p.rend());
+    if (!same(triangles, triangle_set(reversed, triangulate<AdaptiveKernel>(reversed.data(), reversed.size()))))
+      fail(p, "reversed input gives other triangles (output not canonical)");
+    if (p.size() <= exact_limit &&
+        !same(triangles, triangle_set(p, triangulate<ExactKernel<>>(p.data(), p.size()))))
+      fail(p, "AdaptiveKernel and ExactKernel<> triangulations differ");
+  } catch (const std::exception& e) {
+    fail(p, "unexpected exception", e.what());
+  }
+#if SWEEPCIRCLE_FUZZ_HAVE_CGAL
+  const std::vector<Triangle> cgal = cgal_triangle_set(p);
+  if (!same(triangles, cgal)) {
+    fail(p, "sweepcircle and CGAL Delaunay_triangulation_2<Epick> differ",
+         std::to_string(triangles.size()) + " vs " + std::to_string(cgal.size()) + " triangles");
+  }
+#endif
+  return 0;
+}
