@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# CI smoke stage of the benchmarks (called by scripts/run-tests.sh): builds the bench targets in
+# build/ci if needed and runs their quick subsets. Asserts nothing about time; fails when a
+# program crashes, a run of a robust algorithm fails or does not verify, or a plot is missing.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+build=build/ci
+jobs=${JOBS:-$(nproc)}
+[ -f "$build/CMakeCache.txt" ] || cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSWEEPCIRCLE_WERROR=ON
+cmake -S . -B "$build" >/dev/null  # picks up headers that appeared since the last configure
+targets=()
+for t in sweepcircle_paper sweepcircle_bench_triangulation; do
+  if cmake --build "$build" --target help | grep -q "^\.\.\. $t\$"; then targets+=("$t"); fi
+done
+if [ "${#targets[@]}" -eq 0 ]; then
+  echo "bench/ci.sh: no benchmark targets configured (CGAL missing?); nothing to run"
+  exit 0
+fi
+cmake --build "$build" --target "${targets[@]}" -j "$jobs"
+
+out="$build/bench-quick"
+rm -rf "$out"
+if [ -x "$build/bench/paper/sweepcircle_paper" ]; then
+  "$build/bench/paper/sweepcircle_paper" --quick --out "$out" >/dev/null
+  gnuplot -e "dir='$out'" bench/paper/plots.gp
+  plots=(growth memory)
+  [ -f triangulation/include/sweepcircle/triangulation.h ] && plots+=(ksweep_time ksweep_searches frontier phases)
+  for plot in "${plots[@]}"; do
+    [ -s "$out/$plot.svg" ] || { echo "bench/ci.sh: $plot.svg missing" >&2; exit 1; }
+  done
+fi
+if [ -x "$build/bench/triangulation/sweepcircle_bench_triangulation" ]; then
+  "$build/bench/triangulation/sweepcircle_bench_triangulation" --quick
+fi
+echo "bench/ci.sh: quick benchmarks passed"

@@ -1,0 +1,23 @@
+# sweepcircle_paper -- reproduces the paper's Section 4 (Tables 1-8, Figures 11-13, growth, peak
+# memory) on this machine, side by side with CGAL. Run through bench/run.sh.
+if(NOT CGAL_FOUND)
+  message(STATUS "sweepcircle: CGAL not found, bench/paper is off")
+  return()
+endif()
+
+add_executable(sweepcircle_paper paper.cpp)
+target_link_libraries(sweepcircle_paper PRIVATE sweepcircle_warnings sweepcircle::triangulation
+                      sweepcircle_point_sets CGAL::CGAL)
+# Built before the triangulation lands too (CGAL side only), so the tree always builds.
+set(_inc "${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle")
+if(EXISTS "${_inc}/triangulation.h")
+  target_compile_definitions(sweepcircle_paper PRIVATE SWEEPCIRCLE_BENCH_HAVE_TRIANGULATION=1)
+endif()
+if(EXISTS "${_inc}/verify_impl.h")
+  target_compile_definitions(sweepcircle_paper PRIVATE SWEEPCIRCLE_BENCH_HAVE_VERIFY=1)
+endif()
+# The machine description names the flags the program was built with.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _cfg)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_cfg}}" _flags)
+target_compile_definitions(sweepcircle_paper PRIVATE
+  "SWEEPCIRCLE_BENCH_BUILD=\"${CMAKE_BUILD_TYPE}: ${_flags} -ffp-contract=off\"")
