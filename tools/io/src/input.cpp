@@ -61,66 +61,67 @@ class Scanner {
   Scanner(std::string_view data, const std::string& name, bool commas)
       : p_(data.data()), end_(data.data() + data.size()), name_(name), commas_(commas) {}
 
-  /// Moves to the next line with content; false at the end of the buffer.
+  /// Moves to the next line with content; false at the end of the buffer. (No search for the
+  /// line's end up front: the fields stop at '\n', which saves a pass over the bytes.)
   bool next_content_line() {
     for (;;) {
       if (started_) {
-        if (eol_ >= end_) return false;
-        p_ = eol_ + 1;
-        if (p_ >= end_) {  // a final newline: stay on the last line for messages
-          eol_ = end_;
-          return false;
+        if (p_ < end_ && *p_ != '\n') {
+          const void* nl = std::memchr(p_, '\n', static_cast<std::size_t>(end_ - p_));
+          p_ = nl ? static_cast<const char*>(nl) : end_;
         }
+        if (p_ >= end_) return false;
+        if (++p_ >= end_) return false;  // a final newline: stay on the last line for messages
       }
       started_ = true;
       ++line_;
-      if (p_ >= end_) {
-        eol_ = end_;
-        return false;
-      }
-      const void* nl = std::memchr(p_, '\n', static_cast<std::size_t>(end_ - p_));
-      eol_ = nl ? static_cast<const char*>(nl) : end_;
       if (has_field()) return true;
+      if (p_ >= end_) return false;
     }
   }
 
-  /// Skips separators; true if a field starts here (not the end of the line or a comment).
+  /// Skips separators (and a comment); true if a field starts here, not the end of the line.
   bool has_field() {
-    while (p_ < eol_ && (is_blank(*p_) || (commas_ && *p_ == ','))) ++p_;
-    return p_ < eol_ && *p_ != '#';
+    while (p_ < end_ && (is_blank(*p_) || (commas_ && *p_ == ','))) ++p_;
+    if (p_ < end_ && *p_ == '#') {
+      const void* nl = std::memchr(p_, '\n', static_cast<std::size_t>(end_ - p_));
+      p_ = nl ? static_cast<const char*>(nl) : end_;
+    }
+    return p_ < end_ && *p_ != '\n';
   }
 
   double number(const char* what) {
     if (!has_field()) fail(std::string("missing ") + what);
     const char* start = p_;
     const char* q = p_;
-    if (*q == '+' && q + 1 < eol_ && *(q + 1) != '-' && *(q + 1) != '+') ++q;  // from_chars refuses '+'
+    if (*q == '+' && q + 1 < end_ && *(q + 1) != '-' && *(q + 1) != '+') ++q;  // from_chars refuses '+'
     double v = 0;
     std::from_chars_result r{};
-    const bool negative = q < eol_ && *q == '-';
+    const bool negative = q < end_ && *q == '-';
     const char* digits = q + (negative ? 1 : 0);
-    if (eol_ - digits > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X') &&
+    if (end_ - digits > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X') &&
         (std::isxdigit(static_cast<unsigned char>(digits[2])) || digits[2] == '.')) {
       // Hexadecimal floats (as strtod and printf("%a") know them) round-trip exactly.
-      r = std::from_chars(digits + 2, eol_, v, std::chars_format::hex);
+      r = std::from_chars(digits + 2, end_, v, std::chars_format::hex);
       if (negative) v = -v;
     } else {
-      r = std::from_chars(q, eol_, v);
+      r = std::from_chars(q, end_, v);
     }
-    if (r.ec == std::errc::result_out_of_range) {
+    if (r.ec == std::errc::result_out_of_range && at_separator(r.ptr)) {
       v = out_of_range_value(start, r.ptr, what);
     } else if (r.ec != std::errc() || !at_separator(r.ptr)) {
-      fail(std::string("malformed ") + what + " " + quoted(start, eol_));
+      fail(std::string("malformed ") + what + " " + quoted(start, end_));
     }
     p_ = r.ptr;
     return v;
   }
 
   double coordinate(const char* what) {
+    if (!has_field()) fail(std::string("missing ") + what);
     const char* start = p_;
     const double v = number(what);
-    if (std::isnan(v)) fail(std::string("NaN ") + what + " " + quoted(start, eol_));
-    if (std::isinf(v)) fail(std::string("infinite ") + what + " " + quoted(start, eol_));
+    if (std::isnan(v)) fail(std::string("NaN ") + what + " " + quoted(start, end_));
+    if (std::isinf(v)) fail(std::string("infinite ") + what + " " + quoted(start, end_));
     return v;
   }
 
@@ -128,12 +129,12 @@ class Scanner {
     if (!has_field()) fail(std::string("missing ") + what);
     const char* start = p_;
     const char* q = p_;
-    if (*q == '+' && q + 1 < eol_ && *(q + 1) != '-' && *(q + 1) != '+') ++q;
+    if (*q == '+' && q + 1 < end_ && *(q + 1) != '-' && *(q + 1) != '+') ++q;
     long long v = 0;
-    const auto r = std::from_chars(q, eol_, v);
-    if (r.ec == std::errc::result_out_of_range) fail(std::string(what) + " too large " + quoted(start, eol_));
+    const auto r = std::from_chars(q, end_, v);
+    if (r.ec == std::errc::result_out_of_range) fail(std::string(what) + " too large " + quoted(start, end_));
     if (r.ec != std::errc() || !at_separator(r.ptr)) {
-      fail(std::string("malformed ") + what + " " + quoted(start, eol_) + " (expected an integer)");
+      fail(std::string("malformed ") + what + " " + quoted(start, end_) + " (expected an integer)");
     }
     p_ = r.ptr;
     return v;
@@ -141,7 +142,7 @@ class Scanner {
 
   /// Nothing but separators or a comment may follow on this line.
   void end_of_line(const std::string& expected) {
-    if (has_field()) fail("unexpected extra field " + quoted(p_, eol_) + " (" + expected + ")");
+    if (has_field()) fail("unexpected extra field " + quoted(p_, end_) + " (" + expected + ")");
   }
 
   [[noreturn]] void fail(const std::string& problem) const { throw FileError(name_, line_, problem); }
@@ -151,7 +152,7 @@ class Scanner {
 
  private:
   bool at_separator(const char* q) const {
-    return q == eol_ || is_blank(*q) || *q == '#' || (commas_ && *q == ',');
+    return q == end_ || *q == '\n' || is_blank(*q) || *q == '#' || (commas_ && *q == ',');
   }
 
   // from_chars reports both overflow and underflow as out of range without a value. Underflow
@@ -160,13 +161,12 @@ class Scanner {
     std::string token(start, stop);
     errno = 0;
     const double v = std::strtod(token.c_str(), nullptr);
-    if (std::isinf(v)) fail(std::string(what) + " overflows to infinity " + quoted(start, eol_));
+    if (std::isinf(v)) fail(std::string(what) + " overflows to infinity " + quoted(start, end_));
     return v;
   }
 
   const char* p_;
   const char* end_;
-  const char* eol_ = nullptr;
   const std::string& name_;
   bool commas_;
   bool started_ = false;

@@ -150,9 +150,10 @@ bool mesh_format_from_name(std::string_view path, MeshFormat& format) {
 }
 
 std::string replace_extension(const std::string& path, std::string_view ext) {
-  const std::size_t dot = path.rfind('.');
   const std::size_t slash = path.rfind('/');
-  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+  const std::size_t base = slash == std::string::npos ? 0 : slash + 1;
+  const std::size_t dot = path.rfind('.');
+  const bool has_ext = dot != std::string::npos && dot > base;  // ".hidden" has none
   return (has_ext ? path.substr(0, dot) : path) + std::string(ext);
 }
 
