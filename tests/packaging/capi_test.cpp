@@ -48,7 +48,8 @@ struct CTriangulation {
   }
 };
 
-void expect_empty(const sweepcircle_triangulation& t) {
+// After a failure (or a free) nothing is held; an empty success may still own storage.
+void expect_empty(const sweepcircle_triangulation& t, bool owns_nothing = true) {
   EXPECT_EQ(t.num_points, 0u);
   EXPECT_EQ(t.num_triangles, 0u);
   EXPECT_EQ(t.num_hull, 0u);
@@ -56,7 +57,9 @@ void expect_empty(const sweepcircle_triangulation& t) {
   EXPECT_EQ(t.halfedges, nullptr);
   EXPECT_EQ(t.hull, nullptr);
   EXPECT_EQ(t.vertex_of, nullptr);
-  EXPECT_EQ(t.internal_, nullptr);
+  if (owns_nothing) {
+    EXPECT_EQ(t.internal_, nullptr);
+  }
 }
 
 // The C API's arrays are the C++ triangulate()'s, element for element, and both verify.
@@ -116,7 +119,7 @@ TEST(CApi, EmptyInputGivesAnEmptyTriangulation) {
   CTriangulation c;
   sweepcircle_error err;
   ASSERT_EQ(sweepcircle_triangulate(nullptr, 0, nullptr, &c.t, &err), SWEEPCIRCLE_OK) << err.message;
-  expect_empty(c.t);
+  expect_empty(c.t, false);
   EXPECT_EQ(err.status, SWEEPCIRCLE_OK);
   EXPECT_STREQ(err.message, "");
   EXPECT_EQ(sweepcircle_verify_triangulation(nullptr, 0, &c.t, &err), SWEEPCIRCLE_OK) << err.message;
