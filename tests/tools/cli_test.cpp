@@ -1,0 +1,452 @@
+// End-to-end tests of the sweepcircle program: the built binary run on files in a temporary
+// directory, checking exit status, standard output/error and the files left behind.
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <dirent.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <sweepcircle/io/input.h>
+#include <sweepcircle/io/output.h>
+#include <sweepcircle/kernel.h>
+#include <sweepcircle/point_sets.h>
+
+namespace io = sweepcircle::io;
+using sweepcircle::Point2;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void spit(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+}
+
+bool exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+std::size_t lines_in(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char name[] = "/tmp/sweepcircle-cli-test-XXXXXX";
+    ASSERT_NE(::mkdtemp(name), nullptr);
+    root_ = name;
+    dir_ = root_ + "/work";
+    ASSERT_EQ(::mkdir(dir_.c_str(), 0755), 0);
+  }
+  void TearDown() override {
+    const std::string cmd = "rm -rf '" + root_ + "'";
+    if (std::system(cmd.c_str()) != 0) ADD_FAILURE() << "cannot remove " << root_;
+  }
+
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+
+  /// Runs the program with `args` (a shell fragment) in the work directory.
+  Result run(const std::string& args, const std::string& stdin_path = "") const {
+    std::string cmd = "cd '" + dir_ + "' && '" SWEEPCIRCLE_CLI "' " + args + " >'" + root_ + "/stdout' 2>'" +
+                      root_ + "/stderr'";
+    if (!stdin_path.empty()) cmd += " <'" + stdin_path + "'";
+    else cmd += " </dev/null";
+    const int rc = std::system(cmd.c_str());
+    Result r;
+    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
+    r.out = slurp(root_ + "/stdout");
+    r.err = slurp(root_ + "/stderr");
+    return r;
+  }
+
+  /// The names in the work directory (to check nothing, not even a temporary, is left).
+  std::set<std::string> files() const {
+    std::set<std::string> names;
+    if (DIR* d = ::opendir(dir_.c_str())) {
+      while (const dirent* e = ::readdir(d))
+        if (std::strcmp(e->d_name, ".") && std::strcmp(e->d_name, "..")) names.insert(e->d_name);
+      ::closedir(d);
+    }
+    return names;
+  }
+
+  void write_node(const std::string& name, const std::vector<Point2>& p, int first_index = 0) const {
+    io::AtomicFile f(path(name));
+    io::write_node(f.sink(), p.data(), p.size(), first_index);
+    f.commit();
+  }
+
+  std::string root_, dir_;
+};
+
+std::vector<Point2> uniform(std::size_t n, std::uint64_t seed = 7) {
+  return sweepcircle::point_sets::generate(sweepcircle::point_sets::Family::uniform, n, seed);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------- help, version
+
+TEST_F(Cli, VersionIsTheProjectVersion) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out, "sweepcircle " SWEEPCIRCLE_VERSION_STRING "\n");
+}
+
+TEST_F(Cli, HelpForTheProgramAndEachCommand) {
+  for (const char* args : {"--help", "help", "triangulate --help", "generate --help", "verify --help",
+                           "help triangulate", "triangulate x.node --stats -h"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 0) << args;
+    EXPECT_NE(r.out.find("Usage: sweepcircle"), std::string::npos) << args;
+    EXPECT_TRUE(r.err.empty()) << args;
+  }
+  EXPECT_NE(run("verify --help").out.find("Usage: sweepcircle verify POINTS TRIANGLES"), std::string::npos);
+  EXPECT_NE(run("generate --help").out.find("--tilt"), std::string::npos);
+  EXPECT_EQ(run("").status, 2);  // no command: the overview on stderr
+}
+
+// ------------------------------------------------------------- generate, triangulate, verify
+
+TEST_F(Cli, EveryFamilyGeneratesTriangulatesAndVerifies) {
+  for (const auto& [family, name] : sweepcircle::point_sets::family_names()) {
+    SCOPED_TRACE(name);
+    const std::string tilt = family == sweepcircle::point_sets::Family::grid ? " --tilt 30" : "";
+    Result r = run(std::string("generate --dist ") + name + " -n 300 --seed 5" + tilt + " -o p.node");
+    ASSERT_EQ(r.status, 0) << r.err;
+    // The same points as the library's generator (one source of truth), read back exactly.
+    const io::PointSet p = io::read_points(path("p.node"), io::PointFormat::node);
+    const std::vector<Point2> expected = sweepcircle::point_sets::generate(family, 300, 5, tilt.empty() ? 0 : 30);
+    ASSERT_EQ(p.points.size(), expected.size());
+    EXPECT_TRUE(std::equal(p.points.begin(), p.points.end(), expected.begin()));
+
+    r = run("triangulate p.node --verify --stats");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("verified (exact): a valid Delaunay triangulation of 300 points"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("in-circle tests"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("time: sweep"), std::string::npos) << r.out;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    ASSERT_TRUE(exists(path("p.ele")));
+
+    r = run("verify p.node p.ele");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_EQ(r.out.rfind("valid: ", 0), 0u) << r.out;
+    EXPECT_EQ(files(), (std::set<std::string>{"p.node", "p.ele"}));
+    ::unlink(path("p.ele").c_str());
+  }
+}
+
+TEST_F(Cli, GenerateWritesTextBinAndOneBasedNode) {
+  ASSERT_EQ(run("generate --dist gaussian -n 50 -o g.bin").status, 0);
+  ASSERT_EQ(run("generate --dist gaussian -n 50 -o g.txt").status, 0);
+  ASSERT_EQ(run("generate --dist gaussian -n 50 --first-index 1 -o g.node").status, 0);
+  const auto expected = sweepcircle::point_sets::generate(sweepcircle::point_sets::Family::gaussian, 50, 1);
+  for (const char* name : {"g.bin", "g.txt", "g.node"}) {
+    const io::PointSet p = io::read_points(path(name), io::point_format_from_name(name));
+    EXPECT_TRUE(p.points.size() == 50 && std::equal(p.points.begin(), p.points.end(), expected.begin())) << name;
+  }
+  EXPECT_EQ(slurp(path("g.bin")).size(), 50u * 16);
+  EXPECT_EQ(io::read_points(path("g.node"), io::PointFormat::node).first_index, 1);
+}
+
+TEST_F(Cli, EleNumberingFollowsTheNodeFirstIndex) {
+  const std::vector<Point2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.25}};
+  for (int first : {0, 1}) {
+    write_node("s.node", pts, first);
+    ASSERT_EQ(run("triangulate s.node").status, 0);
+    const std::string ele = slurp(path("s.ele"));
+    std::istringstream in(ele);
+    std::size_t count, corners, attrs;
+    in >> count >> corners >> attrs;
+    EXPECT_EQ(count, 4u);
+    EXPECT_EQ(corners, 3u);
+    EXPECT_EQ(attrs, 0u);
+    std::set<long> vertices;
+    for (std::size_t t = 0; t < count; ++t) {
+      long index, a, b, c;
+      in >> index >> a >> b >> c;
+      EXPECT_EQ(index, static_cast<long>(t) + first);
+      vertices.insert({a, b, c});
+    }
+    EXPECT_EQ(*vertices.begin(), first);
+    EXPECT_EQ(*vertices.rbegin(), 4 + first);
+    EXPECT_EQ(run("verify s.node s.ele").status, 0);
+  }
+}
+
+TEST_F(Cli, AcceptsATriangulationWrittenByTriangle) {
+  // Triangle's own layout (1-based, padded columns, its trailing comment line).
+  spit(path("sq.node"), "5  2  0  0\n   1    0  0\n   2    1  0\n   3    1  1\n   4    0  1\n   5    0.5  0.5\n");
+  spit(path("sq.ele"),
+       "4  3  0\n    1       5     1     2\n    2       5     2     3\n    3       5     3     4\n"
+       "    4       5     4     1\n# Generated by triangle sq.node\n");
+  const Result r = run("verify sq.node sq.ele");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+}
+
+TEST_F(Cli, EveryOutputFormat) {
+  write_node("p.node", uniform(200));
+  ASSERT_EQ(run("triangulate p.node").status, 0);
+  const io::ElementSet ele = io::read_elements(path("p.ele"), 0);
+  const std::size_t t = ele.triangles.size() / 3;
+  ASSERT_GT(t, 300u);
+
+  struct Case {
+    const char* args;
+    const char* file;
+    const char* starts;
+  };
+  for (const Case& c : {Case{"--format off", "p.off", "OFF\n200 "}, Case{"-o m.off", "m.off", "OFF\n"},
+                        Case{"--format obj", "p.obj", "# sweepcircle"}, Case{"-o m.obj", "m.obj", "# sweepcircle"},
+                        Case{"--format vtk", "p.vtk", "# vtk DataFile Version 3.0\n"},
+                        Case{"-o m.vtk", "m.vtk", "# vtk"}, Case{"--format svg", "p.svg", "<?xml"},
+                        Case{"-o pic.svg", "pic.svg", "<?xml"}, Case{"--format=ele -o other", "other", ""}}) {
+    const Result r = run(std::string("triangulate p.node ") + c.args);
+    ASSERT_EQ(r.status, 0) << c.args << r.err;
+    const std::string s = slurp(path(c.file));
+    EXPECT_EQ(s.rfind(c.starts, 0), 0u) << c.args << ": " << s.substr(0, 40);
+    if (std::string(c.file).find(".off") != std::string::npos) {
+      EXPECT_EQ(lines_in(s), 2 + 200 + t) << c.args;
+    } else if (std::string(c.file).find(".obj") != std::string::npos) {
+      EXPECT_EQ(lines_in(s), 1 + 200 + t) << c.args;
+    } else if (std::string(c.file).find(".svg") != std::string::npos) {
+      EXPECT_NE(s.find("200 points, " + std::to_string(t) + " triangles"), std::string::npos);
+      EXPECT_NE(s.find("</svg>"), std::string::npos);
+    }
+  }
+  EXPECT_NE(slurp(path("other")).find(std::to_string(t) + " 3 0\n"), std::string::npos);
+}
+
+TEST_F(Cli, TextBinAndStdinInputsGiveTheSameTriangles) {
+  const std::vector<Point2> pts = uniform(150, 3);
+  write_node("p.node", pts);
+  {
+    io::AtomicFile f(path("p.bin"));
+    io::write_bin(f.sink(), pts.data(), pts.size());
+    f.commit();
+  }
+  std::string text = "# x, y with commas\n";
+  for (const Point2& p : pts) {
+    io::Sink s;
+    s.put_double(p.x);
+    s.put(", ");
+    s.put_double(p.y);
+    text += s.str() + "\n\n";
+  }
+  spit(path("p.txt"), text);
+  ASSERT_EQ(run("triangulate p.node").status, 0);
+  ASSERT_EQ(run("triangulate p.bin").status, 0);
+  ASSERT_EQ(run("triangulate p.txt").status, 0);
+  const std::string reference = slurp(path("p.ele"));
+  ASSERT_FALSE(reference.empty());
+  ::rename(path("p.ele").c_str(), path("ref.ele").c_str());
+  ASSERT_EQ(run("triangulate p.bin -o p.ele").status, 0);
+  EXPECT_EQ(slurp(path("p.ele")), reference);
+  ASSERT_EQ(run("triangulate p.txt -o p.ele").status, 0);
+  EXPECT_EQ(slurp(path("p.ele")), reference);
+
+  Result r = run("triangulate - -o -", path("p.node"));  // stdin (.node) to stdout
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, reference);
+  r = run("triangulate - --input-format text", path("p.txt"));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, reference);
+  r = run("verify p.bin ref.ele");
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
+TEST_F(Cli, KernelsAgreeOnTheCanonicalTriangulation) {
+  // A grid: many cocircular quadruples, where only exact predicates + the tie-break agree.
+  ASSERT_EQ(run("generate --dist grid -n 144 -o g.node").status, 0);
+  ASSERT_EQ(run("triangulate g.node -o adaptive.ele --verify").status, 0);
+  const std::string reference = slurp(path("adaptive.ele"));
+  Result r = run("triangulate g.node --kernel exact -o exact.ele --verify");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(path("exact.ele")), reference);
+#ifdef SWEEPCIRCLE_HAVE_CGAL
+  r = run("triangulate g.node --kernel cgal -o cgal.ele --verify");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(path("cgal.ele")), reference);
+#endif
+  r = run("triangulate g.node --kernel=float -o float.ele");  // runs; correctness not promised
+  EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
+}
+
+TEST_F(Cli, SvgOfALargeInputSaysWhatItOmitted) {
+  ASSERT_EQ(run("generate --dist uniform -n 100001 -o big.bin").status, 0);
+  const Result r = run("triangulate big.bin --format svg --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = slurp(path("big.svg"));
+  EXPECT_NE(svg.find("edges and points omitted (more than 100000 points); hull shown"), std::string::npos);
+  EXPECT_LT(svg.size(), 200000u);
+}
+
+// ---------------------------------------------------------------- verify rejects corruption
+
+namespace {
+struct Ele {
+  std::vector<std::uint32_t> t;
+  std::string text() const {
+    std::string s = std::to_string(t.size() / 3) + " 3 0\n";
+    for (std::size_t i = 0; i < t.size() / 3; ++i)
+      s += std::to_string(i) + " " + std::to_string(t[3 * i]) + " " + std::to_string(t[3 * i + 1]) + " " +
+           std::to_string(t[3 * i + 2]) + "\n";
+    return s;
+  }
+};
+}  // namespace
+
+TEST_F(Cli, VerifyRejectsCorruptedTriangulations) {
+  const std::vector<Point2> pts = uniform(60, 11);
+  write_node("p.node", pts);
+  ASSERT_EQ(run("triangulate p.node").status, 0);
+  const Ele good{io::read_elements(path("p.ele"), 0).triangles};
+  ASSERT_EQ(run("verify p.node p.ele").status, 0);
+
+  const auto expect_invalid = [&](const Ele& e, const char* violation) {
+    spit(path("bad.ele"), e.text());
+    const Result r = run("verify p.node bad.ele");
+    EXPECT_EQ(r.status, 3) << violation << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind("INVALID: ", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find(violation), std::string::npos) << violation << "\n" << r.out;
+  };
+
+  Ele clockwise = good;
+  std::swap(clockwise.t[1], clockwise.t[2]);
+  expect_invalid(clockwise, "clockwise_triangle");
+
+  Ele dropped = good;
+  dropped.t.resize(dropped.t.size() - 3);
+  expect_invalid(dropped, "boundary");  // the hole makes a boundary that is not the convex hull
+
+  Ele out_of_range = good;
+  out_of_range.t[4] = static_cast<std::uint32_t>(pts.size() + 5);
+  expect_invalid(out_of_range, "bad_index");
+
+  // Flip one interior edge whose quadrilateral is convex: still a triangulation, not Delaunay.
+  Ele flipped = good;
+  bool done = false;
+  const std::size_t nt = good.t.size() / 3;
+  for (std::size_t i = 0; i < nt && !done; ++i)
+    for (std::size_t j = 0; j < nt && !done; ++j)
+      for (int k = 0; k < 3 && !done; ++k)
+        for (int m = 0; m < 3 && !done; ++m) {
+          const std::uint32_t a = good.t[3 * i + k], b = good.t[3 * i + (k + 1) % 3], c = good.t[3 * i + (k + 2) % 3];
+          if (good.t[3 * j + m] != b || good.t[3 * j + (m + 1) % 3] != a) continue;
+          const std::uint32_t d = good.t[3 * j + (m + 2) % 3];
+          using sweepcircle::Sign;
+          if (sweepcircle::orient2d(pts[a], pts[d], pts[c]) != Sign::positive ||
+              sweepcircle::orient2d(pts[d], pts[b], pts[c]) != Sign::positive)
+            continue;
+          flipped.t[3 * i] = a, flipped.t[3 * i + 1] = d, flipped.t[3 * i + 2] = c;
+          flipped.t[3 * j] = d, flipped.t[3 * j + 1] = b, flipped.t[3 * j + 2] = c;
+          done = true;
+        }
+  ASSERT_TRUE(done);
+  expect_invalid(flipped, "not_delaunay");
+}
+
+// ------------------------------------------------------------------------------- bad input
+
+struct BadInput {
+  const char* name;
+  const char* file;     // written to the work directory as `input` ("" = none)
+  const char* input;
+  const char* args;
+  int status;
+  const char* message;  // the whole stderr line must start with "sweepcircle: " + this
+};
+
+class CliBadInput : public Cli, public ::testing::WithParamInterface<BadInput> {};
+
+TEST_P(CliBadInput, OneLineOnStderrNonZeroExitNoOutputFile) {
+  const BadInput& c = GetParam();
+  std::set<std::string> before;
+  if (*c.file) {
+    spit(path(c.input), c.file);
+    before.insert(c.input);
+  }
+  if (std::string(c.args).find("q.ele") != std::string::npos) {
+    spit(path("q.node"), "3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n");
+    before.insert("q.node");
+  }
+  const Result r = run(c.args);
+  EXPECT_EQ(r.status, c.status) << r.err;
+  EXPECT_EQ(lines_in(r.err), 1u) << r.err;
+  EXPECT_EQ(r.err.rfind(std::string("sweepcircle: ") + c.message, 0), 0u) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(files(), before) << "an output or temporary file was left behind";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllKinds, CliBadInput,
+    ::testing::Values(
+        BadInput{"missing_file", "", "", "triangulate nope.node", 1, "nope.node: cannot open: No such file or directory"},
+        BadInput{"malformed_line", "3 2 0 0\n0 0 0\n1 1 zero\n2 0 1\n", "m.node", "triangulate m.node", 1,
+                 "m.node:3: malformed y coordinate 'zero'"},
+        BadInput{"truncated", "4 2 0 0\n0 0 0\n1 1 0\n2 0 1\n", "t.node", "triangulate t.node -o t.svg", 1,
+                 "t.node:4: truncated: the header (line 1) announces 4 vertices, the file has 3"},
+        BadInput{"truncated_line", "3 2 0 0\n0 0 0\n1 1 0\n2 0", "t.node", "triangulate t.node", 1,
+                 "t.node:4: missing y coordinate"},
+        BadInput{"count_mismatch", "2 2 0 0\n0 0 0\n1 1 0\n2 0 1\n", "c.node", "triangulate c.node", 1,
+                 "c.node:4: more vertices than the 2 the header (line 1) announces"},
+        BadInput{"nan", "3 2 0 0\n0 0 0\n1 nan 0\n2 0 1\n", "n.node", "triangulate n.node", 1,
+                 "n.node:3: NaN x coordinate 'nan'"},
+        BadInput{"inf", "0 0\n1 inf\n", "i.txt", "triangulate i.txt", 1, "i.txt:2: infinite y coordinate 'inf'"},
+        BadInput{"bin_truncated", "0123456789abcdef01234", "b.bin", "triangulate b.bin", 1,
+                 "b.bin: truncated: 21 bytes"},
+        BadInput{"unknown_option", "0 0\n1 0\n0 1\n", "u.txt", "triangulate u.txt --bogus", 2,
+                 "unknown option '--bogus' (see 'sweepcircle triangulate --help')"},
+        BadInput{"unknown_format", "0 0\n1 0\n0 1\n", "u.txt", "triangulate u.txt --format stl", 2,
+                 "unknown output format 'stl'"},
+        BadInput{"unknown_kernel", "0 0\n1 0\n0 1\n", "u.txt", "triangulate u.txt --kernel magic", 2,
+                 "unknown kernel 'magic'"},
+        BadInput{"missing_value", "0 0\n1 0\n0 1\n", "u.txt", "triangulate u.txt -o", 2, "option -o needs a value"},
+        BadInput{"two_inputs", "0 0\n1 0\n0 1\n", "u.txt", "triangulate u.txt u.txt", 2, "unexpected argument 'u.txt'"},
+        BadInput{"overwrite_input", "0 0\n1 0\n0 1\n", "u.txt", "triangulate u.txt -o u.txt", 2, "the output 'u.txt' would overwrite the input"},
+        BadInput{"unwritable_output", "0 0\n1 0\n0 1\n", "u.txt", "triangulate u.txt -o no/such/dir/x.ele", 1,
+                 "no/such/dir/x.ele: cannot write: No such file or directory"},
+        BadInput{"unknown_command", "", "", "triangulat x", 2, "unknown command 'triangulat'"},
+        BadInput{"unknown_distribution", "", "", "generate --dist spiral -n 10 -o s.node", 2,
+                 "unknown distribution 'spiral' (known: uniform, gaussian"},
+        BadInput{"bad_count", "", "", "generate --dist uniform -n ten -o s.node", 2, "option -n: 'ten' is not an integer"},
+        BadInput{"tilt_without_grid", "", "", "generate --dist uniform -n 10 --tilt 5 -o s.node", 2,
+                 "--tilt applies to --dist grid only"},
+        BadInput{"ele_malformed", "1 3 0\n0 0 1 x\n", "q.ele", "verify q.node q.ele", 1, "q.ele:2: malformed vertex number 'x'"},
+        BadInput{"ele_below_first", "1 3 0\n1 1 2 -1\n", "q.ele", "verify q.node q.ele", 1,
+                 "q.ele:2: vertex number -1 is below the points' first index 0"},
+        BadInput{"verify_missing_file", "", "", "verify none.node none.ele", 1, "none.node: cannot open"},
+        BadInput{"verify_one_file", "", "", "verify p.node", 2, "expected POINTS and TRIANGLES"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
+TEST_F(Cli, AFailedRunLeavesAnExistingOutputUntouched) {
+  spit(path("p.txt"), "0 0\n1 0\n0 1\n");
+  ASSERT_EQ(run("triangulate p.txt").status, 0);
+  const std::string before = slurp(path("p.ele"));
+  spit(path("p.txt"), "0 0\n1 0\n0 one\n");
+  EXPECT_EQ(run("triangulate p.txt").status, 1);
+  EXPECT_EQ(slurp(path("p.ele")), before);
+  EXPECT_EQ(files(), (std::set<std::string>{"p.txt", "p.ele"}));
+}
