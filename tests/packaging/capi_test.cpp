@@ -366,7 +366,9 @@ RC_GTEST_PROP(CApiProperty, AgreesWithCppAndVerifies, ()) {
   RC_ASSERT(c.halfedges() == cpp.halfedges);
   RC_ASSERT(c.hull() == cpp.hull);
   RC_ASSERT(c.vertex_of() == cpp.vertex_of);
-  RC_ASSERT(sweepcircle_verify_triangulation(xy.data(), points.size(), &c.t, &err) == SWEEPCIRCLE_OK);
+  if (sweepcircle_verify_triangulation(xy.data(), points.size(), &c.t, &err) != SWEEPCIRCLE_OK) {
+    RC_FAIL(err.message);
+  }
 }
 
 }  // namespace
