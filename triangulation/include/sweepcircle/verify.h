@@ -34,9 +34,16 @@ enum class ViolationKind {
   area_mismatch,        ///< triangle areas do not add up to the hull's area exactly
   not_delaunay,         ///< an interior edge whose opposite vertex is strictly inside
   not_collinear,        ///< no triangles, but the points are not all collinear
+  non_finite_point,     ///< an input point has a NaN or infinite coordinate
+  duplicate_vertex,     ///< two vertices (distinct indices) have exactly the same coordinates
+  point_outside,        ///< an input point lies outside the boundary (it is not the convex hull)
+  hull_mismatch,        ///< Triangulation::hull is not the boundary cycle (or, with no triangles,
+                        ///< the distinct points in order along their line)
+  vertex_of_mismatch,   ///< Triangulation::vertex_of is not the smallest index with the same
+                        ///< coordinates, or a triangle uses a merged duplicate
 };
 
-const char* violation_name(ViolationKind kind) noexcept;
+inline const char* violation_name(ViolationKind kind) noexcept;
 
 struct Violation {
   ViolationKind kind;
@@ -45,10 +52,29 @@ struct Violation {
 };
 
 struct VerifyReport {
+  static constexpr std::size_t max_reported = 20;  ///< details stored per kind
   std::vector<Violation> violations;  ///< at most max_reported per kind; counts has all
   std::vector<std::size_t> counts;    ///< per ViolationKind, how many were found
   bool ok() const noexcept { return violations.empty(); }
-  std::string summary() const;        ///< one line per violation
+  std::size_t count(ViolationKind kind) const noexcept;  ///< how many of this kind were found
+  std::string summary() const;        ///< one line per violation ("ok\n" when none)
 };
 
+/// Checks, exactly, that `triangles` (triangle_count counter-clockwise index triples, 0-based)
+/// is the Delaunay triangulation of the n points: indices in range; every input point that is
+/// not an exact duplicate of another is a vertex, once; every triangle counter-clockwise and
+/// non-degenerate; halfedges (if given; else derived) exactly the pairing of the triangles,
+/// no edge used more than twice or twice the same way; the unpaired half-edges one closed
+/// convex cycle (collinear vertices allowed) containing every point; 2m - b - 2 triangles for
+/// m vertices, b on the boundary; triangle areas summing exactly to the boundary's; every
+/// interior edge locally Delaunay (incircle <= 0). With no triangles: the points are collinear.
+inline VerifyReport verify(const Point2* points, std::size_t n, const std::uint32_t* triangles,
+                    std::size_t triangle_count, const std::uint32_t* halfedges = nullptr);
+
+/// The same for a result of triangulate(), which also checks its hull (the boundary cycle, any
+/// rotation; with no triangles the distinct points along their line) and vertex_of.
+inline VerifyReport verify(const Point2* points, std::size_t n, const Triangulation& t);
+
 }  // namespace sweepcircle
+
+#include "verify_impl.h"

@@ -1,0 +1,473 @@
+// The exact verifier: accepts valid triangulations (hand-made and CGAL-made) and rejects each
+// kind of corruption with the right ViolationKind.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include <sweepcircle/exact_number.h>
+#include <sweepcircle/point_sets.h>
+#include <sweepcircle/verify.h>
+
+#include "cgal_delaunay.h"
+#include "sanitizer_scale.h"
+
+namespace {
+
+using sweepcircle::Point2;
+using sweepcircle::Triangulation;
+using sweepcircle::ViolationKind;
+using sweepcircle::VerifyReport;
+namespace ps = sweepcircle::point_sets;
+
+constexpr std::uint32_t none = Triangulation::none;
+
+struct Mesh {
+  std::vector<Point2> points;
+  std::vector<std::uint32_t> triangles;
+  std::vector<std::uint32_t> halfedges;
+};
+
+// The pairing of half-edges, written independently of the verifier (an ordered map).
+std::vector<std::uint32_t> pair_halfedges(const std::vector<std::uint32_t>& triangles) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> edges;
+  for (std::uint32_t e = 0; e < triangles.size(); ++e)
+    edges[{triangles[e], triangles[Triangulation::next(e)]}] = e;
+  std::vector<std::uint32_t> halfedges(triangles.size(), none);
+  for (std::uint32_t e = 0; e < triangles.size(); ++e) {
+    const auto it = edges.find({triangles[Triangulation::next(e)], triangles[e]});
+    if (it != edges.end()) halfedges[e] = it->second;
+  }
+  return halfedges;
+}
+
+Mesh cgal_mesh(std::vector<Point2> points) {
+  Mesh m;
+  m.triangles = sweepcircle_test::cgal_delaunay(points);
+  m.points = std::move(points);
+  m.halfedges = pair_halfedges(m.triangles);
+  return m;
+}
+
+VerifyReport check(const Mesh& m, bool with_halfedges = true) {
+  return sweepcircle::verify(m.points.data(), m.points.size(), m.triangles.data(), m.triangles.size() / 3,
+                             with_halfedges ? m.halfedges.data() : nullptr);
+}
+
+bool has(const VerifyReport& r, ViolationKind k) { return r.count(k) > 0; }
+
+// Only the given kinds were reported.
+::testing::AssertionResult only(const VerifyReport& r, std::vector<ViolationKind> kinds) {
+  for (std::size_t k = 0; k < r.counts.size(); ++k) {
+    const auto kind = static_cast<ViolationKind>(k);
+    const bool expected = std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+    if (expected != (r.counts[k] > 0))
+      return ::testing::AssertionFailure() << (expected ? "missing " : "unexpected ") << sweepcircle::violation_name(kind)
+                                           << "\n" << r.summary();
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// An interior edge (both sides present) whose flip gives two counter-clockwise triangles.
+std::uint32_t flippable_edge(const Mesh& m) {
+  for (std::uint32_t e = 0; e < m.halfedges.size(); ++e) {
+    const std::uint32_t t = m.halfedges[e];
+    if (t == none) continue;
+    const Point2 &a = m.points[m.triangles[e]], &b = m.points[m.triangles[Triangulation::next(e)]];
+    const Point2 &c = m.points[m.triangles[Triangulation::prev(e)]], &d = m.points[m.triangles[Triangulation::prev(t)]];
+    if (sweepcircle::orient2d(c, a, d) == sweepcircle::Sign::positive &&
+        sweepcircle::orient2d(d, b, c) == sweepcircle::Sign::positive &&
+        sweepcircle::incircle(a, b, c, d) == sweepcircle::Sign::negative)
+      return e;
+  }
+  return none;
+}
+
+std::size_t triangle_with_boundary_edges(const Mesh& m, int count) {
+  for (std::size_t t = 0; t < m.triangles.size() / 3; ++t) {
+    int b = 0;
+    for (int k = 0; k < 3; ++k) b += m.halfedges[3 * t + k] == none;
+    if (b == count) return t;
+  }
+  return none;
+}
+
+void remove_triangle(Mesh& m, std::size_t t) {
+  m.triangles.erase(m.triangles.begin() + 3 * t, m.triangles.begin() + 3 * t + 3);
+  m.halfedges = pair_halfedges(m.triangles);
+}
+
+// ---- valid input --------------------------------------------------------------------------
+
+TEST(VerifyAccepts, EmptyAndTinyInputs) {
+  EXPECT_TRUE(sweepcircle::verify(nullptr, 0, nullptr, 0).ok());
+  const std::vector<Point2> one = {{1, 2}}, two = {{1, 2}, {3, 4}}, same = {{1, 2}, {1, 2}, {1, 2}};
+  EXPECT_TRUE(sweepcircle::verify(one.data(), one.size(), nullptr, 0).ok());
+  EXPECT_TRUE(sweepcircle::verify(two.data(), two.size(), nullptr, 0).ok());
+  EXPECT_TRUE(sweepcircle::verify(same.data(), same.size(), nullptr, 0).ok());
+}
+
+TEST(VerifyAccepts, CollinearPointsWithoutTriangles) {
+  const std::vector<Point2> line = {{0, 0}, {3, 7}, {-3, -7}, {6, 14}, {3, 7}};
+  const VerifyReport r = sweepcircle::verify(line.data(), line.size(), nullptr, 0);
+  EXPECT_TRUE(r.ok()) << r.summary();
+  EXPECT_EQ(r.summary(), "ok\n");
+}
+
+TEST(VerifyAccepts, HandMadeTriangulations) {
+  // One triangle; a square with either diagonal (cocircular: incircle is zero, both are
+  // Delaunay); a square with its centre; points on a hull edge.
+  Mesh tri{{{0, 0}, {1, 0}, {0, 1}}, {0, 1, 2}, {}};
+  Mesh square1{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {0, 1, 2, 0, 2, 3}, {}};
+  Mesh square2{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {0, 1, 3, 1, 2, 3}, {}};
+  Mesh centre{{{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}}, {0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4}, {}};
+  Mesh on_edge{{{0, 0}, {1, 0}, {2, 0}, {1, 5}}, {0, 1, 3, 1, 2, 3}, {}};
+  for (Mesh* m : {&tri, &square1, &square2, &centre, &on_edge}) {
+    m->halfedges = pair_halfedges(m->triangles);
+    EXPECT_TRUE(check(*m).ok()) << check(*m).summary();
+    EXPECT_TRUE(check(*m, false).ok()) << check(*m, false).summary();
+  }
+}
+
+TEST(VerifyAccepts, DuplicatesNeedOnlyOneVertex) {
+  Mesh m{{{0, 0}, {1, 0}, {0, 1}, {1, 0}, {0, 0}}, {0, 1, 2}, {}};
+  m.halfedges = pair_halfedges(m.triangles);
+  EXPECT_TRUE(check(m).ok()) << check(m).summary();
+  m.triangles = {4, 3, 2};  // any index of a duplicate group will do
+  EXPECT_TRUE(check(m, false).ok()) << check(m, false).summary();
+}
+
+struct FamilyCase {
+  ps::Family family;
+  std::size_t n;
+  double tilt, scale, offset;
+};
+
+class VerifyAcceptsCgal : public ::testing::TestWithParam<FamilyCase> {};
+
+TEST_P(VerifyAcceptsCgal, Family) {
+  const FamilyCase c = GetParam();
+  const Mesh m = cgal_mesh(ps::transformed(ps::generate(c.family, c.n, 7, c.tilt), c.scale, c.offset, c.offset));
+  const VerifyReport with = check(m), without = check(m, false);
+  EXPECT_TRUE(with.ok()) << with.summary();
+  EXPECT_TRUE(without.ok()) << without.summary();
+}
+
+const std::size_t n_small = sweepcircle_test::scaled(3000);
+
+INSTANTIATE_TEST_SUITE_P(
+    Families, VerifyAcceptsCgal,
+    ::testing::Values(FamilyCase{ps::Family::uniform, n_small, 0, 1, 0}, FamilyCase{ps::Family::gaussian, n_small, 0, 1, 0},
+                      FamilyCase{ps::Family::clusters, n_small, 0, 1, 0}, FamilyCase{ps::Family::grid, n_small, 0, 1, 0},
+                      FamilyCase{ps::Family::grid, n_small, 10, 1, 0}, FamilyCase{ps::Family::grid, n_small, 45, 1, 0},
+                      FamilyCase{ps::Family::circle, 500, 0, 1, 0}, FamilyCase{ps::Family::cocircular, 972, 0, 1, 0},
+                      FamilyCase{ps::Family::boundary, n_small, 0, 1, 0}, FamilyCase{ps::Family::duplicates, n_small, 0, 1, 0},
+                      FamilyCase{ps::Family::nearly_collinear, 300, 0, 1, 0},
+                      FamilyCase{ps::Family::uniform, n_small, 0, 0x1p-1000, 0},     // products underflow
+                      FamilyCase{ps::Family::uniform, n_small, 0, 0x1p-1060, 0},     // subnormal coordinates
+                      FamilyCase{ps::Family::uniform, n_small, 0, 1e300, 0},         // products overflow
+                      FamilyCase{ps::Family::grid, n_small, 0, 1, 1e15}));           // large offsets
+
+// ---- each corruption, its kind -------------------------------------------------------------
+
+class VerifyRejects : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    m = cgal_mesh(ps::generate(ps::Family::uniform, 300, 3));
+    ASSERT_TRUE(check(m).ok()) << check(m).summary();
+  }
+  Mesh m;
+};
+
+TEST_F(VerifyRejects, FlippedOrientation) {
+  std::swap(m.triangles[3 * 5 + 1], m.triangles[3 * 5 + 2]);
+  const VerifyReport r = check(m, false);
+  EXPECT_TRUE(has(r, ViolationKind::clockwise_triangle)) << r.summary();
+  EXPECT_EQ(r.count(ViolationKind::clockwise_triangle), 1u);
+  ASSERT_FALSE(r.violations.empty());
+  EXPECT_EQ(r.violations[0].kind, ViolationKind::clockwise_triangle);
+  EXPECT_EQ(r.violations[0].indices, std::vector<std::size_t>{5});
+}
+
+TEST_F(VerifyRejects, DegenerateTriangle) {
+  // A zero-area triangle across three collinear points, and one repeating a vertex.
+  Mesh flat{{{0, 0}, {1, 0}, {2, 0}, {1, 1}}, {0, 1, 3, 1, 2, 3, 0, 2, 1}, {}};
+  VerifyReport r = check(flat, false);
+  EXPECT_TRUE(has(r, ViolationKind::degenerate_triangle)) << r.summary();
+  m.triangles.insert(m.triangles.end(), {0, 0, 1});
+  r = check(m, false);
+  EXPECT_TRUE(has(r, ViolationKind::degenerate_triangle)) << r.summary();
+}
+
+TEST_F(VerifyRejects, MissingPoint) {
+  m.points.push_back({0.5, 0.5});  // inside the hull, in no triangle
+  const VerifyReport r = check(m);
+  EXPECT_TRUE(only(r, {ViolationKind::missing_vertex}));
+  EXPECT_EQ(r.violations[0].indices, std::vector<std::size_t>{m.points.size() - 1});
+}
+
+TEST_F(VerifyRejects, PointOutsideTheBoundary) {
+  m.points.push_back({5, 5});
+  EXPECT_TRUE(only(check(m), {ViolationKind::missing_vertex, ViolationKind::point_outside}));
+}
+
+TEST_F(VerifyRejects, OverlappingExtraTriangle) {
+  m.triangles.insert(m.triangles.end(), {m.triangles[6], m.triangles[7], m.triangles[8]});  // a copy
+  VerifyReport r = check(m, false);
+  EXPECT_TRUE(has(r, ViolationKind::edge_overused)) << r.summary();
+  // An extra triangle overlapping others without repeating one: the fan of an interior vertex
+  // covered again by one big triangle on three of its neighbours.
+  m.triangles.resize(m.triangles.size() - 3);
+  const std::size_t t = triangle_with_boundary_edges(m, 0);
+  const std::uint32_t e = m.halfedges[3 * t];
+  m.triangles.insert(m.triangles.end(), {m.triangles[3 * t], m.triangles[Triangulation::prev(e)], m.triangles[3 * t + 1]});
+  r = check(m, false);
+  EXPECT_TRUE(has(r, ViolationKind::edge_overused)) << r.summary();
+}
+
+TEST_F(VerifyRejects, HoleFromRemovedInteriorTriangle) {
+  remove_triangle(m, triangle_with_boundary_edges(m, 0));
+  EXPECT_TRUE(only(check(m), {ViolationKind::boundary_not_closed}));
+  EXPECT_TRUE(only(check(m, false), {ViolationKind::boundary_not_closed}));
+}
+
+TEST_F(VerifyRejects, NonConvexBoundaryFromRemovedHullTriangle) {
+  // A hull triangle with one hull edge whose third vertex is interior: removing it dents the
+  // boundary (a right turn); the count and areas stay consistent.
+  std::size_t victim = none;
+  for (std::size_t t = 0; t < m.triangles.size() / 3 && victim == none; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      if (m.halfedges[3 * t + k] != none || m.halfedges[3 * t + (k + 1) % 3] == none || m.halfedges[3 * t + (k + 2) % 3] == none)
+        continue;
+      const std::uint32_t apex = m.triangles[3 * t + (k + 2) % 3];
+      bool apex_on_hull = false;
+      for (std::size_t e = 0; e < m.triangles.size(); ++e) apex_on_hull |= m.halfedges[e] == none && m.triangles[e] == apex;
+      if (!apex_on_hull) victim = t;
+    }
+  }
+  ASSERT_NE(victim, none);
+  remove_triangle(m, victim);
+  const VerifyReport r = check(m);
+  EXPECT_TRUE(only(r, {ViolationKind::boundary_not_convex}));
+}
+
+TEST_F(VerifyRejects, BrokenHalfedges) {
+  const std::uint32_t e = flippable_edge(m), t = m.halfedges[e];
+  Mesh swapped = m;  // point two half-edges at the wrong twins
+  const std::uint32_t f = m.halfedges[Triangulation::next(e)] == none ? Triangulation::prev(e) : Triangulation::next(e);
+  std::swap(swapped.halfedges[e], swapped.halfedges[f]);
+  EXPECT_TRUE(only(check(swapped), {ViolationKind::halfedge_mismatch}));
+  Mesh asymmetric = m;
+  asymmetric.halfedges[e] = none;
+  EXPECT_TRUE(only(check(asymmetric), {ViolationKind::halfedge_mismatch}));
+  Mesh out_of_range = m;
+  out_of_range.halfedges[t] = static_cast<std::uint32_t>(m.halfedges.size() + 7);
+  const VerifyReport r = check(out_of_range);
+  EXPECT_TRUE(only(r, {ViolationKind::halfedge_mismatch}));
+  EXPECT_EQ(r.violations[0].indices, std::vector<std::size_t>{t});
+  Mesh hull_paired = m;  // two hull half-edges claimed as twins
+  std::vector<std::uint32_t> hull;
+  for (std::uint32_t h = 0; h < m.halfedges.size(); ++h)
+    if (m.halfedges[h] == none) hull.push_back(h);
+  hull_paired.halfedges[hull[0]] = hull[1];
+  hull_paired.halfedges[hull[1]] = hull[0];
+  EXPECT_TRUE(only(check(hull_paired), {ViolationKind::halfedge_mismatch}));
+}
+
+TEST_F(VerifyRejects, NonDelaunayEdgeFromOneFlip) {
+  const std::uint32_t e = flippable_edge(m);
+  ASSERT_NE(e, none);
+  const std::uint32_t t = m.halfedges[e];
+  const std::uint32_t a = m.triangles[e], b = m.triangles[Triangulation::next(e)];
+  const std::uint32_t c = m.triangles[Triangulation::prev(e)], d = m.triangles[Triangulation::prev(t)];
+  const std::uint32_t te = e / 3 * 3, tt = t / 3 * 3;
+  m.triangles[te] = c, m.triangles[te + 1] = a, m.triangles[te + 2] = d;
+  m.triangles[tt] = d, m.triangles[tt + 1] = b, m.triangles[tt + 2] = c;
+  m.halfedges = pair_halfedges(m.triangles);
+  const VerifyReport r = check(m);
+  EXPECT_TRUE(only(r, {ViolationKind::not_delaunay}));
+  EXPECT_EQ(r.count(ViolationKind::not_delaunay), 1u);
+}
+
+TEST_F(VerifyRejects, OutOfRangeIndex) {
+  m.triangles[4] = static_cast<std::uint32_t>(m.points.size());
+  const VerifyReport r = check(m);
+  EXPECT_TRUE(has(r, ViolationKind::bad_index)) << r.summary();
+  EXPECT_EQ(r.violations[0].indices, std::vector<std::size_t>{1});
+}
+
+TEST_F(VerifyRejects, DuplicateCoordinatesUsedTwice) {
+  // Point 0 copied to a new index, and one triangle switched to the copy.
+  m.points.push_back(m.points[m.triangles[0]]);
+  m.triangles[0] = static_cast<std::uint32_t>(m.points.size() - 1);
+  EXPECT_TRUE(has(check(m, false), ViolationKind::duplicate_vertex)) << check(m, false).summary();
+}
+
+TEST_F(VerifyRejects, NonFinitePoint) {
+  m.points.push_back({std::numeric_limits<double>::quiet_NaN(), 0});
+  m.points.push_back({0, std::numeric_limits<double>::infinity()});
+  const VerifyReport r = check(m);
+  EXPECT_TRUE(only(r, {ViolationKind::non_finite_point}));
+  EXPECT_EQ(r.count(ViolationKind::non_finite_point), 2u);
+}
+
+TEST_F(VerifyRejects, WrongTriangleCountFromADoubleCover) {
+  // Two copies of the whole triangulation, the second on new indices at the same coordinates:
+  // each copy is a valid cover, but together they overlap.
+  Mesh twice = m;
+  const auto n = static_cast<std::uint32_t>(m.points.size());
+  twice.points.insert(twice.points.end(), m.points.begin(), m.points.end());
+  for (std::uint32_t v : m.triangles) twice.triangles.push_back(v + n);
+  const VerifyReport r = check(twice, false);
+  EXPECT_TRUE(has(r, ViolationKind::duplicate_vertex)) << r.summary();
+  EXPECT_TRUE(has(r, ViolationKind::boundary_not_closed)) << r.summary();
+}
+
+TEST(VerifyRejectsCollinear, TrianglesOnCollinearInput) {
+  const std::vector<Point2> line = {{0, 0}, {1, 1}, {2, 2}, {3, 3}};
+  const std::vector<std::uint32_t> triangles = {0, 1, 2, 1, 3, 2};
+  const VerifyReport r = sweepcircle::verify(line.data(), line.size(), triangles.data(), 2);
+  EXPECT_TRUE(has(r, ViolationKind::degenerate_triangle)) << r.summary();
+  EXPECT_EQ(r.count(ViolationKind::degenerate_triangle), 2u);
+}
+
+TEST(VerifyRejectsCollinear, NoTrianglesOnNonCollinearInput) {
+  const std::vector<Point2> p = {{0, 0}, {1, 1}, {2, 2}, {3, 3.0000000000000004}};
+  const VerifyReport r = sweepcircle::verify(p.data(), p.size(), nullptr, 0);
+  EXPECT_TRUE(only(r, {ViolationKind::not_collinear}));
+}
+
+TEST(VerifyReport, CapsDetailsButCountsAll) {
+  Mesh m = cgal_mesh(ps::generate(ps::Family::uniform, 200, 5));
+  for (std::size_t t = 0; t < m.triangles.size() / 3; ++t) std::swap(m.triangles[3 * t], m.triangles[3 * t + 1]);
+  const VerifyReport r = check(m, false);
+  const std::size_t T = m.triangles.size() / 3;
+  EXPECT_EQ(r.count(ViolationKind::clockwise_triangle), T);
+  EXPECT_EQ(static_cast<std::size_t>(std::count_if(r.violations.begin(), r.violations.end(), [](const auto& v) {
+              return v.kind == ViolationKind::clockwise_triangle;
+            })),
+            VerifyReport::max_reported);
+  EXPECT_NE(r.summary().find("clockwise_triangle: ... and " + std::to_string(T - VerifyReport::max_reported) + " more"),
+            std::string::npos)
+      << r.summary();
+  EXPECT_STREQ(sweepcircle::violation_name(ViolationKind::not_delaunay), "not_delaunay");
+}
+
+// ---- the Triangulation overload: hull and vertex_of ----------------------------------------
+
+Triangulation as_triangulation(const Mesh& m) {
+  Triangulation t;
+  t.triangles = m.triangles;
+  t.halfedges = m.halfedges;
+  // CGAL keeps one index per duplicate group; renumber to the smallest, as triangulate() does.
+  std::map<std::pair<double, double>, std::uint32_t> first;
+  for (std::uint32_t i = 0; i < m.points.size(); ++i) first.emplace(std::make_pair(m.points[i].x, m.points[i].y), i);
+  for (std::uint32_t i = 0; i < m.points.size(); ++i) t.vertex_of.push_back(first[{m.points[i].x, m.points[i].y}]);
+  for (std::uint32_t& v : t.triangles) v = t.vertex_of[v];
+  std::map<std::uint32_t, std::uint32_t> hull_next;
+  for (std::uint32_t e = 0; e < t.halfedges.size(); ++e)
+    if (t.halfedges[e] == none) hull_next[t.triangles[e]] = t.triangles[Triangulation::next(e)];
+  std::uint32_t v = hull_next.begin()->first;
+  do {
+    t.hull.push_back(v);
+    v = hull_next[v];
+  } while (v != t.hull.front());
+  return t;
+}
+
+TEST(VerifyTriangulation, HullAndVertexOf) {
+  Mesh m = cgal_mesh(ps::generate(ps::Family::duplicates, 400, 2));
+  Triangulation t = as_triangulation(m);
+  EXPECT_TRUE(sweepcircle::verify(m.points.data(), m.points.size(), t).ok());
+  std::rotate(t.hull.begin(), t.hull.begin() + 2, t.hull.end());
+  EXPECT_TRUE(sweepcircle::verify(m.points.data(), m.points.size(), t).ok());
+
+  Triangulation reversed = t;
+  std::reverse(reversed.hull.begin(), reversed.hull.end());
+  EXPECT_TRUE(only(sweepcircle::verify(m.points.data(), m.points.size(), reversed), {ViolationKind::hull_mismatch}));
+  Triangulation short_hull = t;
+  short_hull.hull.pop_back();
+  EXPECT_TRUE(only(sweepcircle::verify(m.points.data(), m.points.size(), short_hull), {ViolationKind::hull_mismatch}));
+
+  std::size_t dup = 0;  // an index that is a duplicate of a smaller one
+  while (t.vertex_of[dup] == dup) ++dup;
+  Triangulation self = t;
+  self.vertex_of[dup] = static_cast<std::uint32_t>(dup);
+  EXPECT_TRUE(only(sweepcircle::verify(m.points.data(), m.points.size(), self), {ViolationKind::vertex_of_mismatch}));
+  Triangulation uses_duplicate = t;
+  *std::find(uses_duplicate.triangles.begin(), uses_duplicate.triangles.end(), t.vertex_of[dup]) =
+      static_cast<std::uint32_t>(dup);
+  EXPECT_TRUE(has(sweepcircle::verify(m.points.data(), m.points.size(), uses_duplicate), ViolationKind::vertex_of_mismatch));
+
+  Triangulation no_halfedges = t;
+  no_halfedges.halfedges.clear();
+  EXPECT_TRUE(only(sweepcircle::verify(m.points.data(), m.points.size(), no_halfedges), {ViolationKind::halfedge_mismatch}));
+}
+
+TEST(VerifyTriangulation, CollinearHullInEitherDirection) {
+  const std::vector<Point2> p = {{2, 4}, {0, 0}, {1, 2}, {2, 4}, {-1, -2}};
+  Triangulation t;
+  t.vertex_of = {0, 1, 2, 0, 4};
+  t.hull = {4, 1, 2, 0};
+  EXPECT_TRUE(sweepcircle::verify(p.data(), p.size(), t).ok()) << sweepcircle::verify(p.data(), p.size(), t).summary();
+  std::reverse(t.hull.begin(), t.hull.end());
+  EXPECT_TRUE(sweepcircle::verify(p.data(), p.size(), t).ok());
+  t.hull = {4, 2, 1, 0};
+  EXPECT_TRUE(only(sweepcircle::verify(p.data(), p.size(), t), {ViolationKind::hull_mismatch}));
+  t.hull = {4, 1, 2, 3};  // 3 is a duplicate of 0
+  EXPECT_TRUE(only(sweepcircle::verify(p.data(), p.size(), t), {ViolationKind::hull_mismatch}));
+}
+
+// ---- the exact area sum against an exact rational oracle ----------------------------------
+
+TEST(VerifyExactSum, AgreesWithRationalArithmetic) {
+  using Q = sweepcircle::DefaultExactRational;
+  const double values[] = {0x1p-1074, -0x1p-1074, 0x1.fffffffffffffp1023, -0x1.fffffffffffffp1023, 1, -1, 0.1, 3,
+                           1e-300, 1e300, 0x1.0000000000001p0, -0x1p-1022, 7e-320, 0};
+  std::uint64_t state = 12345;
+  const auto pick = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return values[(state >> 33) % (sizeof values / sizeof values[0])];
+  };
+  for (int round = 0; round < 300; ++round) {
+    sweepcircle::verify_detail::ExactProductSum sum;
+    Q exact = 0;
+    const int terms = 1 + round % 9;
+    for (int k = 0; k < terms; ++k) {
+      const double a = pick(), b = pick();
+      const bool negate = (state >> 20) & 1;
+      sum.add_product(a, b, negate);
+      const Q p = sweepcircle::detail::exact_rational<Q>(a) * sweepcircle::detail::exact_rational<Q>(b);
+      exact += negate ? Q(-p) : p;
+    }
+    ASSERT_EQ(sum.sign(), exact.sign()) << "round " << round;
+  }
+  sweepcircle::verify_detail::ExactProductSum cancel;
+  cancel.add_product(0x1p-1074, 0x1p-1074, false);
+  cancel.add_product(0x1.fffffffffffffp1023, 0x1.fffffffffffffp1023, false);
+  cancel.add_product(0x1.fffffffffffffp1023, 0x1.fffffffffffffp1023, true);
+  EXPECT_EQ(cancel.sign(), 1);
+  cancel.add_product(0x1p-1074, -0x1p-1074, false);
+  EXPECT_EQ(cancel.sign(), 0);
+  cancel.add_product(0.1, 0.1, true);
+  EXPECT_EQ(cancel.sign(), -1);
+}
+
+// ---- speed: a few seconds at 10^6 points (measured in Release, printed) ------------------
+
+TEST(VerifySpeed, LargeCgalTriangulation) {
+  const Mesh m = cgal_mesh(ps::generate(ps::Family::uniform, sweepcircle_test::scaled(200000), 11));
+  const auto t0 = std::chrono::steady_clock::now();
+  const VerifyReport r = check(m);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_TRUE(r.ok()) << r.summary();
+  std::printf("verify: %zu points, %zu triangles in %.3f s\n", m.points.size(), m.triangles.size() / 3, s);
+}
+
+}  // namespace

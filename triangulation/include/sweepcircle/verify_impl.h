@@ -1,0 +1,697 @@
+// sweepcircle: the exact verifier's definitions (included at the end of verify.h).
+//
+// Every geometric decision is an exact predicate of the kernel (orient2d, incircle) or an exact
+// comparison of doubles; the area check sums exact products in a fixed-point accumulator that
+// spans the whole double range. Cost: O(n log n) for the duplicate sort, O(E log d) for pairing
+// E half-edges (d = largest vertex degree), O(n log b) for the containment test.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace sweepcircle {
+
+inline const char* violation_name(ViolationKind kind) noexcept {
+  switch (kind) {
+    case ViolationKind::bad_index: return "bad_index";
+    case ViolationKind::missing_vertex: return "missing_vertex";
+    case ViolationKind::degenerate_triangle: return "degenerate_triangle";
+    case ViolationKind::clockwise_triangle: return "clockwise_triangle";
+    case ViolationKind::halfedge_mismatch: return "halfedge_mismatch";
+    case ViolationKind::edge_overused: return "edge_overused";
+    case ViolationKind::boundary_not_closed: return "boundary_not_closed";
+    case ViolationKind::boundary_not_convex: return "boundary_not_convex";
+    case ViolationKind::wrong_triangle_count: return "wrong_triangle_count";
+    case ViolationKind::area_mismatch: return "area_mismatch";
+    case ViolationKind::not_delaunay: return "not_delaunay";
+    case ViolationKind::not_collinear: return "not_collinear";
+    case ViolationKind::non_finite_point: return "non_finite_point";
+    case ViolationKind::duplicate_vertex: return "duplicate_vertex";
+    case ViolationKind::point_outside: return "point_outside";
+    case ViolationKind::hull_mismatch: return "hull_mismatch";
+    case ViolationKind::vertex_of_mismatch: return "vertex_of_mismatch";
+  }
+  return "unknown";
+}
+
+inline std::string VerifyReport::summary() const {
+  if (ok()) return "ok\n";
+  std::string s;
+  std::vector<std::size_t> shown(counts.size(), 0);
+  for (const Violation& v : violations) {
+    s += violation_name(v.kind);
+    s += ": ";
+    s += v.message;
+    s += '\n';
+    const auto k = static_cast<std::size_t>(v.kind);
+    if (k < shown.size()) ++shown[k];
+  }
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    if (counts[k] > shown[k]) {
+      s += violation_name(static_cast<ViolationKind>(k));
+      s += ": ... and " + std::to_string(counts[k] - shown[k]) + " more\n";
+    }
+  }
+  return s;
+}
+
+inline std::size_t VerifyReport::count(ViolationKind kind) const noexcept {
+  const auto k = static_cast<std::size_t>(kind);
+  return k < counts.size() ? counts[k] : 0;
+}
+
+namespace verify_detail {
+
+constexpr std::size_t kind_count = static_cast<std::size_t>(ViolationKind::vertex_of_mismatch) + 1;
+constexpr std::uint32_t none = Triangulation::none;
+
+inline std::string point_text(const Point2& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.17g, %.17g)", p.x, p.y);
+  return buf;
+}
+
+inline std::string num(std::size_t v) { return std::to_string(v); }
+
+/// Adds violations to a report, keeping at most max_reported details per kind but counting all.
+class Collector {
+ public:
+  explicit Collector(VerifyReport& report) : report_(report) {
+    if (report_.counts.size() < kind_count) report_.counts.resize(kind_count, 0);
+  }
+  /// Whether a detail of this kind would still be stored (so messages are built only then).
+  bool wants(ViolationKind kind) const {
+    return report_.counts[static_cast<std::size_t>(kind)] < VerifyReport::max_reported;
+  }
+  void add(ViolationKind kind, const std::string& message, std::vector<std::size_t> indices) {
+    if (wants(kind)) report_.violations.push_back({kind, message, std::move(indices)});
+    ++report_.counts[static_cast<std::size_t>(kind)];
+  }
+  /// Counts one violation; `make` (returning {message, indices}) runs only if it is stored.
+  template <class Make>
+  void add_lazy(ViolationKind kind, Make&& make) {
+    if (wants(kind)) {
+      auto [message, indices] = make();
+      report_.violations.push_back({kind, std::move(message), std::move(indices)});
+    }
+    ++report_.counts[static_cast<std::size_t>(kind)];
+  }
+
+ private:
+  VerifyReport& report_;
+};
+
+/// The exact sum of products of doubles: a fixed-point accumulator of 32-bit limbs (held in
+/// int64 for carry headroom) covering every bit a product of two finite doubles can have,
+/// 2^-2148 (subnormal times subnormal) up to 2^2048, plus room for 2^60 terms.
+class ExactProductSum {
+ public:
+  /// Adds (negate ? -a*b : a*b) exactly.
+  void add_product(double a, double b, bool negate) {
+    const Parts da = parts(a), db = parts(b);
+    if (da.mantissa == 0 || db.mantissa == 0) return;
+    const bool negative = negate != ((da.mantissa < 0) != (db.mantissa < 0));
+    const std::uint64_t ma = static_cast<std::uint64_t>(da.mantissa < 0 ? -da.mantissa : da.mantissa);
+    const std::uint64_t mb = static_cast<std::uint64_t>(db.mantissa < 0 ? -db.mantissa : db.mantissa);
+    // ma, mb < 2^53: split at bit 32 so each partial product fits 64 bits.
+    const std::uint64_t ah = ma >> 32, al = ma & low32, bh = mb >> 32, bl = mb & low32;
+    const int e = da.exponent + db.exponent;
+    add_u64(al * bl, e, negative);
+    add_u64(ah * bl, e + 32, negative);
+    add_u64(al * bh, e + 32, negative);
+    add_u64(ah * bh, e + 64, negative);
+    if (++pending_ >= normalize_every) normalize();
+  }
+  /// Sign of the sum: -1, 0 or 1.
+  int sign() {
+    normalize();
+    for (std::size_t i = limbs_.size(); i-- > 0;) {
+      if (limbs_[i] != 0) return i + 1 == limbs_.size() ? (limbs_[i] > 0 ? 1 : -1) : 1;
+    }
+    return 0;
+  }
+
+ private:
+  static constexpr std::uint64_t low32 = 0xffffffffu;
+
+  struct Parts {
+    std::int64_t mantissa;  // |mantissa| < 2^53
+    int exponent;           // value = mantissa * 2^exponent, exponent in [-1074, 971]
+  };
+  // The IEEE-754 fields, read directly (frexp is much slower).
+  static Parts parts(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    const int field = static_cast<int>((bits >> 52) & 0x7ff);
+    std::int64_t m = static_cast<std::int64_t>(bits & ((std::uint64_t(1) << 52) - 1));
+    if (field != 0) m |= std::int64_t(1) << 52;
+    return {(bits >> 63) != 0 ? -m : m, field == 0 ? -1074 : field - 1075};
+  }
+  static constexpr int base = -2176;  // multiple of 32 below the least product exponent, -2148
+  static constexpr std::size_t limb_count = (2048 + 64 + 2176) / 32 + 4;
+  // 4 partial products add at most 12 terms below 2^32 to one limb; 2^20 products keep every
+  // limb far below 2^63 between normalizations.
+  static constexpr unsigned normalize_every = 1u << 20;
+
+  void add_u64(std::uint64_t v, int exponent, bool negative) {
+    if (v == 0) return;
+    const int offset = exponent - base;  // >= 0
+    const std::size_t limb = static_cast<std::size_t>(offset / 32);
+    const int shift = offset % 32;
+    const std::uint64_t w0 = (v & low32) << shift, w1 = (v >> 32) << shift;  // each < 2^64
+    const std::int64_t parts[3] = {static_cast<std::int64_t>(w0 & low32),
+                                   static_cast<std::int64_t>((w0 >> 32) + (w1 & low32)),
+                                   static_cast<std::int64_t>(w1 >> 32)};
+    for (int k = 0; k < 3; ++k) limbs_[limb + k] += negative ? -parts[k] : parts[k];
+  }
+  void normalize() {
+    for (std::size_t i = 0; i + 1 < limbs_.size(); ++i) {
+      const std::int64_t carry = limbs_[i] >= 0 ? limbs_[i] >> 32 : -((-limbs_[i] + 0xffffffffLL) >> 32);
+      limbs_[i] -= carry * (std::int64_t(1) << 32);
+      limbs_[i + 1] += carry;
+    }
+    pending_ = 0;
+  }
+
+  std::array<std::int64_t, limb_count> limbs_{};
+  unsigned pending_ = 0;
+};
+
+inline bool is_finite(const Point2& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+/// rep[i]: the smallest index with exactly the coordinates of point i (i itself for a non-finite
+/// point); `order`: the finite indices sorted by coordinates, ties by index.
+struct DuplicateGroups {
+  std::vector<std::uint32_t> rep;
+  std::vector<std::uint32_t> order;
+};
+
+inline DuplicateGroups duplicate_groups(const Point2* points, std::size_t n) {
+  DuplicateGroups g;
+  g.rep.resize(n);
+  g.order.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    g.rep[i] = static_cast<std::uint32_t>(i);
+    if (is_finite(points[i])) g.order.push_back(static_cast<std::uint32_t>(i));
+  }
+  std::sort(g.order.begin(), g.order.end(), [points](std::uint32_t a, std::uint32_t b) {
+    const Point2 &p = points[a], &q = points[b];
+    return lexicographically_less(p, q) || (p == q && a < b);
+  });
+  for (std::size_t k = 1; k < g.order.size(); ++k) {
+    if (points[g.order[k]] == points[g.order[k - 1]]) g.rep[g.order[k]] = g.rep[g.order[k - 1]];
+  }
+  return g;
+}
+
+/// What the Triangulation overload needs besides the report.
+struct Details {
+  DuplicateGroups groups;
+  std::vector<std::uint32_t> boundary;  ///< the boundary cycle's vertices, if it is one cycle
+  bool boundary_is_one_cycle = false;
+};
+
+enum TriangleState : unsigned char {
+  tri_ok,       // valid, counter-clockwise
+  tri_flat,     // valid indices, three distinct vertices, but zero area or clockwise
+  tri_excluded  // bad index, non-finite vertex or a repeated vertex: left out of the topology
+};
+
+inline VerifyReport verify_arrays(const Point2* points, std::size_t n, const std::uint32_t* tri,
+                                  std::size_t triangle_count, const std::uint32_t* halfedges,
+                                  Details& details) {
+  VerifyReport report;
+  Collector out(report);
+  const std::size_t T = triangle_count, E = 3 * T;
+  auto next = [](std::size_t e) { return e % 3 == 2 ? e - 2 : e + 1; };
+  auto prev = [](std::size_t e) { return e % 3 == 0 ? e + 2 : e - 1; };
+  const auto tri_text = [&](std::size_t t) {
+    return "triangle " + num(t) + " (" + num(tri[3 * t]) + ", " + num(tri[3 * t + 1]) + ", " +
+           num(tri[3 * t + 2]) + ")";
+  };
+
+  // Input points: finite, grouped by exact coordinates.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_finite(points[i])) {
+      out.add_lazy(ViolationKind::non_finite_point, [&] {
+        return std::make_pair("point " + num(i) + " " + point_text(points[i]) + " is not finite",
+                              std::vector<std::size_t>{i});
+      });
+    }
+  }
+  details.groups = duplicate_groups(points, n);
+  const std::vector<std::uint32_t>& rep = details.groups.rep;
+  const std::vector<std::uint32_t>& order = details.groups.order;
+  std::size_t distinct = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) distinct += k == 0 || rep[order[k]] == order[k];
+
+  if (T == 0) {
+    // No triangles is right exactly when the distinct points are all collinear.
+    if (distinct >= 3) {
+      const std::uint32_t a = order.front();
+      std::uint32_t b = a;
+      for (std::uint32_t i : order)
+        if (points[i] != points[a]) { b = i; break; }
+      for (std::uint32_t c : order) {
+        if (orient2d(points[a], points[b], points[c]) != Sign::zero) {
+          out.add(ViolationKind::not_collinear, "no triangles, but points " + num(a) + ", " + num(b) + ", " + num(c) +
+                      " are not collinear",
+                  {a, b, c});
+          break;
+        }
+      }
+    }
+    return report;
+  }
+
+  if (E > 0xffffffffu) {  // half-edge ids are 32-bit
+    out.add(ViolationKind::bad_index, num(T) + " triangles: more half-edges than 32-bit ids can name", {});
+    return report;
+  }
+
+  // Triangles: indices, orientation.
+  std::vector<unsigned char> state(T, tri_ok);
+  std::vector<unsigned char> used(n, 0);
+  for (std::size_t t = 0; t < T; ++t) {
+    const std::uint32_t a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
+    if (a >= n || b >= n || c >= n) {
+      state[t] = tri_excluded;
+      out.add_lazy(ViolationKind::bad_index, [&] {
+        return std::make_pair(tri_text(t) + " names a point index >= n = " + num(n),
+                              std::vector<std::size_t>{t});
+      });
+      continue;
+    }
+    used[a] = used[b] = used[c] = 1;
+    if (!is_finite(points[a]) || !is_finite(points[b]) || !is_finite(points[c])) {
+      state[t] = tri_excluded;  // already reported as non_finite_point
+      continue;
+    }
+    if (a == b || b == c || c == a) {
+      state[t] = tri_excluded;
+      out.add_lazy(ViolationKind::degenerate_triangle, [&] {
+        return std::make_pair(tri_text(t) + " repeats a vertex", std::vector<std::size_t>{t});
+      });
+      continue;
+    }
+    const Sign o = orient2d(points[a], points[b], points[c]);
+    if (o == Sign::positive) continue;
+    state[t] = tri_flat;
+    const ViolationKind kind = o == Sign::zero ? ViolationKind::degenerate_triangle : ViolationKind::clockwise_triangle;
+    out.add_lazy(kind, [&] {
+      return std::make_pair(tri_text(t) + (o == Sign::zero ? " has zero area" : " is clockwise"),
+                            std::vector<std::size_t>{t});
+    });
+  }
+
+  // Every distinct point is a vertex, exactly once (one index per coordinate pair).
+  std::size_t vertex_count = 0;  // distinct vertex indices
+  for (std::size_t k = 0; k < order.size();) {
+    std::size_t end = k + 1;
+    while (end < order.size() && rep[order[end]] == rep[order[k]]) ++end;
+    std::vector<std::size_t> users;
+    for (std::size_t j = k; j < end; ++j)
+      if (used[order[j]]) users.push_back(order[j]);
+    vertex_count += users.size();
+    if (users.empty()) {
+      const std::uint32_t i = order[k];
+      out.add_lazy(ViolationKind::missing_vertex, [&] {
+        return std::make_pair("point " + num(i) + " " + point_text(points[i]) + " is no vertex",
+                              std::vector<std::size_t>{i});
+      });
+    } else if (users.size() > 1) {
+      out.add_lazy(ViolationKind::duplicate_vertex, [&] {
+        std::string m = "points";
+        for (std::size_t u : users) m += " " + num(u);
+        return std::make_pair(m + " have the same coordinates " + point_text(points[users[0]]) +
+                                  " and are all vertices",
+                              users);
+      });
+    }
+    k = end;
+  }
+  for (std::size_t i = 0; i < n; ++i) vertex_count += used[i] && !is_finite(points[i]);
+
+  // Half-edge e runs from tri[e] to tri[next(e)]. Bucket the active ones by origin (counting
+  // sort) as keys dest << 32 | e, each bucket sorted, so the reverse of a -> b is a binary
+  // search in contiguous memory.
+  const auto dest = [&](std::uint32_t e) { return tri[next(e)]; };
+  std::vector<std::uint32_t> start(n + 1, 0);
+  for (std::size_t e = 0; e < E; ++e)
+    if (state[e / 3] != tri_excluded) ++start[tri[e] + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<std::uint64_t> bucket(start[n]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t e = 0; e < E; ++e)
+      if (state[e / 3] != tri_excluded)
+        bucket[fill[tri[e]]++] = std::uint64_t(dest(static_cast<std::uint32_t>(e))) << 32 | e;
+  }
+  for (std::size_t i = 0; i < n; ++i) std::sort(bucket.begin() + start[i], bucket.begin() + start[i + 1]);
+  const auto key_dest = [](std::uint64_t key) { return static_cast<std::uint32_t>(key >> 32); };
+  const auto key_edge = [](std::uint64_t key) { return static_cast<std::uint32_t>(key); };
+  std::vector<std::uint32_t> twin(E, none);
+  std::vector<unsigned char> overused(E, 0);
+  // Each undirected edge is settled from its smaller endpoint a (a -> b, b > a, and the reverse
+  // found by search); the groups b -> a left untouched afterwards have no reverse.
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::uint32_t k = start[a]; k < start[a + 1];) {
+      const std::uint32_t b = key_dest(bucket[k]);
+      std::uint32_t end = k + 1;
+      while (end < start[a + 1] && key_dest(bucket[end]) == b) ++end;
+      const std::size_t forward = end - k;
+      std::uint32_t rlo = 0, rhi = 0;  // the range of b -> a, searched only when b > a
+      if (b > a) {
+        rlo = static_cast<std::uint32_t>(
+            std::lower_bound(bucket.begin() + start[b], bucket.begin() + start[b + 1], std::uint64_t(a) << 32) -
+            bucket.begin());
+        rhi = rlo;
+        while (rhi < start[b + 1] && key_dest(bucket[rhi]) == a) ++rhi;
+      } else if (forward == 1 && (overused[key_edge(bucket[k])] || twin[key_edge(bucket[k])] != none)) {
+        k = end;
+        continue;  // settled from the other side
+      } else if (forward >= 2 && overused[key_edge(bucket[k])]) {
+        k = end;
+        continue;
+      }
+      const std::size_t backward = rhi - rlo;
+      if (forward >= 2 || backward >= 2) {
+        for (std::uint32_t j = k; j < end; ++j) overused[key_edge(bucket[j])] = 1;
+        for (std::uint32_t j = rlo; j < rhi; ++j) overused[key_edge(bucket[j])] = 1;
+        out.add_lazy(ViolationKind::edge_overused, [&] {
+          std::vector<std::size_t> ts;
+          for (std::uint32_t j = k; j < end; ++j) ts.push_back(key_edge(bucket[j]) / 3);
+          for (std::uint32_t j = rlo; j < rhi; ++j) ts.push_back(key_edge(bucket[j]) / 3);
+          std::string m = "edge (" + num(a) + ", " + num(b) + ") is used " + num(forward) + " times from " +
+                          num(a) + " and " + num(backward) + " times from " + num(b) + ", by triangles";
+          for (std::size_t t : ts) m += " " + num(t);
+          return std::make_pair(m, ts);
+        });
+      } else if (backward == 1) {
+        twin[key_edge(bucket[k])] = key_edge(bucket[rlo]);
+        twin[key_edge(bucket[rlo])] = key_edge(bucket[k]);
+      }
+      k = end;
+    }
+  }
+
+  // The given halfedges must be exactly the pairing of the triangles.
+  if (halfedges != nullptr) {
+    for (std::size_t e = 0; e < E; ++e) {
+      const std::uint32_t h = halfedges[e];
+      if (state[e / 3] == tri_excluded) {
+        if (h != none && h >= E) {
+          out.add_lazy(ViolationKind::halfedge_mismatch, [&] {
+            return std::make_pair("halfedges[" + num(e) + "] = " + num(h) + " is out of range",
+                                  std::vector<std::size_t>{e});
+          });
+        }
+        continue;
+      }
+      if (overused[e] || h == twin[e]) continue;
+      out.add_lazy(ViolationKind::halfedge_mismatch, [&] {
+        std::string m = "halfedges[" + num(e) + "] = " + (h == none ? std::string("none") : num(h));
+        if (h != none && h >= E) {
+          m += " is out of range";
+        } else if (h != none && halfedges[h] != e) {
+          m += ", but halfedges[" + num(h) + "] = " + (halfedges[h] == none ? std::string("none") : num(halfedges[h]));
+        } else if (h != none && (tri[h] != dest(static_cast<std::uint32_t>(e)) || tri[next(h)] != tri[e])) {
+          m += " does not join the same vertices reversed (" + num(tri[e]) + " -> " +
+               num(dest(static_cast<std::uint32_t>(e))) + ")";
+        } else {
+          m += ", but the triangles pair it with " + (twin[e] == none ? std::string("none") : num(twin[e]));
+        }
+        return std::make_pair(m, std::vector<std::size_t>{e});
+      });
+    }
+  }
+
+  // The unpaired half-edges must form one closed cycle.
+  std::vector<std::uint32_t> boundary_from(n, none);
+  std::vector<unsigned char> has_boundary_in(n, 0);
+  std::size_t boundary_edges = 0;
+  bool pinched = false;
+  for (std::size_t e = 0; e < E; ++e) {
+    if (state[e / 3] == tri_excluded || overused[e] || twin[e] != none) continue;
+    ++boundary_edges;
+    const std::uint32_t a = tri[e], b = dest(static_cast<std::uint32_t>(e));
+    if (boundary_from[a] != none || has_boundary_in[b]) {
+      pinched = true;
+      const std::uint32_t v = boundary_from[a] != none ? a : b;
+      out.add_lazy(ViolationKind::boundary_not_closed, [&] {
+        return std::make_pair("the boundary passes twice through vertex " + num(v),
+                              std::vector<std::size_t>{v});
+      });
+      continue;
+    }
+    boundary_from[a] = static_cast<std::uint32_t>(e);
+    has_boundary_in[b] = 1;
+  }
+  std::vector<std::uint32_t>& cycle = details.boundary;
+  if (boundary_edges == 0) {
+    out.add(ViolationKind::boundary_not_closed, "no unpaired half-edges: the triangles have no boundary", {});
+  } else if (!pinched) {
+    // Every vertex has at most one boundary edge out and in: the boundary is disjoint cycles
+    // and open chains. Walk the chains from their starts first, then count the cycles.
+    std::size_t cycles = 0, chains = 0, first_cycle_start = none;
+    std::vector<unsigned char> seen(E, 0);
+    const auto walk = [&](std::uint32_t e) {
+      while (e != none && !seen[e]) {
+        seen[e] = 1;
+        e = boundary_from[dest(e)];
+      }
+    };
+    for (std::size_t a = 0; a < n; ++a) {
+      if (boundary_from[a] != none && !has_boundary_in[a]) {
+        ++chains;
+        walk(boundary_from[a]);
+      }
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+      if (boundary_from[a] == none || seen[boundary_from[a]]) continue;
+      if (cycles++ == 0) first_cycle_start = a;
+      walk(boundary_from[a]);
+    }
+    if (cycles == 1 && chains == 0) {
+      details.boundary_is_one_cycle = true;
+      std::uint32_t e = boundary_from[first_cycle_start];
+      do {
+        cycle.push_back(tri[e]);
+        e = boundary_from[dest(e)];
+      } while (e != boundary_from[first_cycle_start]);
+    } else {
+      out.add(ViolationKind::boundary_not_closed, "the unpaired half-edges form " + num(cycles) + " closed cycle(s) and " + num(chains) +
+                  " open chain(s), not one closed cycle",
+              {});
+    }
+  }
+
+  if (details.boundary_is_one_cycle) {
+    const std::size_t b = cycle.size();
+    // Convex: no right turn, no turning back, and the lexicographic order of consecutive
+    // vertices changes direction exactly twice (it goes around once, not several times).
+    bool convex = true;
+    std::size_t direction_changes = 0;
+    for (std::size_t i = 0; i < b; ++i) {
+      const Point2 &p = points[cycle[(i + b - 1) % b]], &q = points[cycle[i]], &r = points[cycle[(i + 1) % b]];
+      const Sign o = orient2d(p, q, r);
+      const bool up_in = lexicographically_less(p, q), up_out = lexicographically_less(q, r);
+      direction_changes += up_in != up_out;
+      if (o == Sign::negative || (o == Sign::zero && up_in != up_out)) {
+        convex = false;
+        out.add_lazy(ViolationKind::boundary_not_convex, [&] {
+          return std::make_pair("the boundary " + std::string(o == Sign::negative ? "turns right" : "turns back") +
+                                    " at vertex " + num(cycle[i]) + " (" + num(cycle[(i + b - 1) % b]) + " -> " +
+                                    num(cycle[i]) + " -> " + num(cycle[(i + 1) % b]) + ")",
+                                std::vector<std::size_t>{cycle[i]});
+        });
+      }
+    }
+    if (convex && direction_changes != 2) {
+      convex = false;
+      out.add(ViolationKind::boundary_not_convex, "the boundary turns left everywhere but winds around " + num(direction_changes / 2) + " times",
+              {});
+    }
+
+    if (vertex_count >= 2 && T + b + 2 != 2 * vertex_count) {
+      out.add(ViolationKind::wrong_triangle_count, "there are " + num(T) + " triangles, but " + num(vertex_count) + " vertices with " + num(b) +
+                  " on the boundary need 2m - b - 2 = " +
+                  (2 * vertex_count >= b + 2 ? num(2 * vertex_count - b - 2) : std::string("a negative number")),
+              {});
+    }
+
+    // Exact areas: 2 * area of a polygon is the sum of cross(a, b) = ax*by - ay*bx over its
+    // directed edges; the triangles' sum minus the boundary polygon's must be exactly zero.
+    ExactProductSum sum;
+    double approx_triangles = 0, approx_boundary = 0;
+    for (std::size_t e = 0; e < E; ++e) {
+      if (state[e / 3] == tri_excluded) continue;
+      const Point2 &p = points[tri[e]], &q = points[dest(static_cast<std::uint32_t>(e))];
+      sum.add_product(p.x, q.y, false);
+      sum.add_product(p.y, q.x, true);
+      approx_triangles += p.x * q.y - p.y * q.x;
+    }
+    for (std::size_t i = 0; i < b; ++i) {
+      const Point2 &p = points[cycle[i]], &q = points[cycle[(i + 1) % b]];
+      sum.add_product(p.x, q.y, true);
+      sum.add_product(p.y, q.x, false);
+      approx_boundary += p.x * q.y - p.y * q.x;
+    }
+    if (sum.sign() != 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "the triangles' areas add up to about %.17g, the boundary polygon's is about %.17g",
+                    approx_triangles / 2, approx_boundary / 2);
+      out.add(ViolationKind::area_mismatch, buf, {});
+    }
+
+    // Every distinct point lies inside or on the boundary: locate it in the fan of the strictly
+    // convex polygon (collinear boundary vertices dropped) around its first vertex.
+    if (convex) {
+      std::vector<Point2> s;
+      for (std::size_t i = 0; i < b; ++i) {
+        const Point2 &p = points[cycle[(i + b - 1) % b]], &q = points[cycle[i]], &r = points[cycle[(i + 1) % b]];
+        if (orient2d(p, q, r) != Sign::zero) s.push_back(q);
+      }
+      if (s.size() >= 3) {
+        const Point2& o = s[0];
+        for (std::size_t k = 0; k < order.size(); ++k) {
+          const std::uint32_t i = order[k];
+          if (k > 0 && rep[i] != i) continue;
+          const Point2& p = points[i];
+          bool inside = orient2d(o, s[1], p) != Sign::negative && orient2d(o, s.back(), p) != Sign::positive;
+          if (inside) {
+            std::size_t lo = 1, hi = s.size() - 1;  // find the wedge: o, s[lo], s[lo + 1]
+            while (hi - lo > 1) {
+              const std::size_t mid = (lo + hi) / 2;
+              if (orient2d(o, s[mid], p) != Sign::negative) lo = mid; else hi = mid;
+            }
+            inside = orient2d(s[lo], s[lo + 1], p) != Sign::negative;
+          }
+          if (!inside) {
+            out.add_lazy(ViolationKind::point_outside, [&] {
+              return std::make_pair("point " + num(i) + " " + point_text(p) + " lies outside the boundary",
+                                    std::vector<std::size_t>{i});
+            });
+          }
+        }
+      }
+    }
+  }
+
+  // Locally Delaunay: for each interior edge of two counter-clockwise triangles (a, b, c) and
+  // (b, a, d), d is not strictly inside the circle through a, b, c.
+  for (std::size_t e = 0; e < E; ++e) {
+    const std::uint32_t t = twin[e];
+    if (t == none || t < e || state[e / 3] != tri_ok || state[t / 3] != tri_ok) continue;
+    const std::uint32_t a = tri[e], b = tri[next(e)], c = tri[prev(e)], d = tri[prev(t)];
+    if (incircle(points[a], points[b], points[c], points[d]) == Sign::positive) {
+      out.add_lazy(ViolationKind::not_delaunay, [&] {
+        return std::make_pair("edge (" + num(a) + ", " + num(b) + ") of triangles " + num(e / 3) + " and " +
+                                  num(t / 3) + ": point " + num(d) + " is inside the circle through " + num(a) +
+                                  ", " + num(b) + ", " + num(c),
+                              std::vector<std::size_t>{e / 3, t / 3});
+      });
+    }
+  }
+  return report;
+}
+
+}  // namespace verify_detail
+
+inline VerifyReport verify(const Point2* points, std::size_t n, const std::uint32_t* triangles,
+                           std::size_t triangle_count, const std::uint32_t* halfedges) {
+  verify_detail::Details details;
+  return verify_detail::verify_arrays(points, n, triangles, triangle_count, halfedges, details);
+}
+
+inline VerifyReport verify(const Point2* points, std::size_t n, const Triangulation& t) {
+  using verify_detail::num;
+  VerifyReport extra;
+  verify_detail::Collector out(extra);
+  if (t.triangles.size() % 3 != 0) {
+    out.add(ViolationKind::bad_index,
+            "triangles has " + num(t.triangles.size()) + " entries, not a multiple of 3", {});
+  }
+  const std::size_t T = t.triangles.size() / 3;
+  const std::uint32_t* halfedges = t.halfedges.data();
+  if (t.halfedges.size() != 3 * T) {
+    out.add(ViolationKind::halfedge_mismatch,
+            "halfedges has " + num(t.halfedges.size()) + " entries, triangles " + num(3 * T), {});
+    halfedges = nullptr;
+  }
+  verify_detail::Details details;
+  VerifyReport report = verify_detail::verify_arrays(points, n, t.triangles.data(), T, halfedges, details);
+  verify_detail::Collector more(report);
+  for (const Violation& v : extra.violations) more.add(v.kind, v.message, v.indices);
+
+  // vertex_of: the smallest index with the same coordinates; triangles use only such vertices.
+  const std::vector<std::uint32_t>& rep = details.groups.rep;
+  if (t.vertex_of.size() != n) {
+    more.add(ViolationKind::vertex_of_mismatch,
+             "vertex_of has " + num(t.vertex_of.size()) + " entries, not n = " + num(n), {});
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (t.vertex_of[i] != rep[i]) {
+        more.add_lazy(ViolationKind::vertex_of_mismatch, [&] {
+          return std::make_pair("vertex_of[" + num(i) + "] = " + num(t.vertex_of[i]) + ", expected " + num(rep[i]),
+                                std::vector<std::size_t>{i});
+        });
+      }
+    }
+  }
+  for (std::size_t e = 0; e < 3 * T; ++e) {
+    const std::uint32_t v = t.triangles[e];
+    if (v < n && rep[v] != v) {
+      more.add_lazy(ViolationKind::vertex_of_mismatch, [&] {
+        return std::make_pair("triangle " + num(e / 3) + " uses point " + num(v) + ", a duplicate of point " +
+                                  num(rep[v]),
+                              std::vector<std::size_t>{e / 3});
+      });
+    }
+  }
+
+  // hull: the boundary cycle (any rotation); with no triangles, the distinct points in order
+  // along their line (either direction).
+  const std::vector<std::uint32_t>& hull = t.hull;
+  if (T > 0) {
+    if (details.boundary_is_one_cycle) {
+      const std::vector<std::uint32_t>& cycle = details.boundary;
+      bool same = hull.size() == cycle.size();
+      if (same && !cycle.empty()) {
+        const auto at = std::find(cycle.begin(), cycle.end(), hull[0]);
+        same = at != cycle.end();
+        const std::size_t shift = static_cast<std::size_t>(at - cycle.begin());
+        for (std::size_t i = 0; same && i < hull.size(); ++i) same = hull[i] == cycle[(shift + i) % cycle.size()];
+      }
+      if (!same) {
+        more.add(ViolationKind::hull_mismatch,
+                 "hull has " + num(hull.size()) + " vertices and is not the boundary cycle of " +
+                     num(cycle.size()) + " vertices (counter-clockwise)",
+                 {});
+      }
+    }
+  } else {
+    std::vector<std::uint32_t> line;
+    const std::vector<std::uint32_t>& order = details.groups.order;
+    for (std::uint32_t i : order)
+      if (rep[i] == i) line.push_back(i);
+    const bool forward = hull == line;
+    const bool backward = !forward && hull.size() == line.size() && std::equal(hull.begin(), hull.end(), line.rbegin());
+    if (!forward && !backward) {
+      more.add(ViolationKind::hull_mismatch,
+               "no triangles, and hull (" + num(hull.size()) + " entries) is not the " + num(line.size()) +
+                   " distinct points in order along their line",
+               {});
+    }
+  }
+  return report;
+}
+
+}  // namespace sweepcircle
