@@ -1,5 +1,5 @@
-// Fuzz target: AdaptiveKernel::compare_distance must give the exact sign (ExactKernel<>, rationals) on
-// every finite input. Decoding modes: fuzz_input.h.
+// Fuzz target: AdaptiveKernel::compare_distance must give the exact sign (ExactKernel<>,
+// rationals) on every finite input. Decoding modes: fuzz_input.h.
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -9,6 +9,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Sign adaptive = AdaptiveKernel::compare_distance(d.p2(0), d.p2(1), d.p2(2));
   const Sign exact = ExactKernel<>::compare_distance(d.p2(0), d.p2(1), d.p2(2));
   if (adaptive != exact)
-    fuzz::report_mismatch("compare_distance", d, static_cast<int>(adaptive), static_cast<int>(exact));
+    fuzz::report_mismatch("compare_distance (AdaptiveKernel vs ExactKernel<>)", d,
+                          static_cast<int>(adaptive), static_cast<int>(exact));
+  // The public free function is the same predicate.
+  const Sign free_function = sweepcircle::compare_distance(d.p2(0), d.p2(1), d.p2(2));
+  if (free_function != adaptive)
+    fuzz::report_mismatch("compare_distance (free function)", d, static_cast<int>(free_function),
+                          static_cast<int>(adaptive));
   return 0;
 }

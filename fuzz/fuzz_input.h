@@ -19,6 +19,8 @@
 //   mixed_exponents   each coordinate with its own exponent byte: wildly different magnitudes.
 #pragma once
 
+#include <sweepcircle/kernel.h>
+
 #include <algorithm>
 #include <array>
 #include <cfloat>
@@ -29,8 +31,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <vector>
-
-#include <sweepcircle/kernel.h>
 
 namespace sweepcircle::fuzz {
 
@@ -82,10 +82,38 @@ inline int nudge_amount(ByteReader& in) noexcept { return in.s8() / 16; }
 /// Edge values of the double format; picked by index, moved by a few ulps by the caller.
 inline double special_value(std::uint8_t index) noexcept {
   static constexpr double table[] = {
-      0.0, DBL_TRUE_MIN, DBL_MIN, DBL_MAX, 1.0, 0.5, 2.0, 3.0,
-      0x1p-511, 0x1p511, 0x1p-537, 0x1p537, 0x1p-1022 * 0x1p52, 0x1p1000, 0x1p-1000, 1e300,
-      1e-300, 0x1p-969, 0x1p970, 0x1p-1073, 0x1.fffffffffffffp-1, 0x1p53, 0x1p-53, 0x1.8p0,
-      0x1p-142, 0x1p201, 0x1p-766, 0x1p767, 1e-160, 1e160, 0.1, 1.0 / 3.0,
+      0.0,
+      DBL_TRUE_MIN,
+      DBL_MIN,
+      DBL_MAX,
+      1.0,
+      0.5,
+      2.0,
+      3.0,
+      0x1p-511,
+      0x1p511,
+      0x1p-537,
+      0x1p537,
+      0x1p-1022 * 0x1p52,
+      0x1p1000,
+      0x1p-1000,
+      1e300,
+      1e-300,
+      0x1p-969,
+      0x1p970,
+      0x1p-1073,
+      0x1.fffffffffffffp-1,
+      0x1p53,
+      0x1p-53,
+      0x1.8p0,
+      0x1p-142,
+      0x1p201,
+      0x1p-766,
+      0x1p767,
+      1e-160,
+      1e160,
+      0.1,
+      1.0 / 3.0,
   };
   constexpr std::size_t count = sizeof table / sizeof table[0];
   const double v = table[(index >> 1) % count];
@@ -130,12 +158,18 @@ enum class Mode : std::uint8_t {
 constexpr int mode_count = 6;
 inline const char* mode_name(Mode m) noexcept {
   switch (m) {
-    case Mode::raw_bits: return "raw_bits";
-    case Mode::special_values: return "special_values";
-    case Mode::lattice: return "lattice";
-    case Mode::exact_degenerate: return "exact_degenerate";
-    case Mode::rounded_degenerate: return "rounded_degenerate";
-    case Mode::mixed_exponents: return "mixed_exponents";
+    case Mode::raw_bits:
+      return "raw_bits";
+    case Mode::special_values:
+      return "special_values";
+    case Mode::lattice:
+      return "lattice";
+    case Mode::exact_degenerate:
+      return "exact_degenerate";
+    case Mode::rounded_degenerate:
+      return "rounded_degenerate";
+    case Mode::mixed_exponents:
+      return "mixed_exponents";
   }
   return "?";
 }
@@ -198,7 +232,8 @@ inline void exact_configuration(ByteReader& in, Variety variety, int points, dou
       for (long& c : v) c = in.s8() % 16;
       for (int i = 0; i < points; ++i) {
         const long s = in.s8() % 32, t = in.s8() % 32;
-        for (int k = 0; k < 3; ++k) coords[3 * i + k] = static_cast<double>(p[k] + s * u[k] + t * v[k]);
+        for (int k = 0; k < 3; ++k)
+          coords[3 * i + k] = static_cast<double>(p[k] + s * u[k] + t * v[k]);
       }
       return;
     }
@@ -255,7 +290,8 @@ inline void rounded_configuration(ByteReader& in, Variety variety, int points, d
       for (double& v : c) v = value();
       for (int i = 0; i < points; ++i) {
         const double s = in.unit(-2.0, 3.0), t = in.unit(-2.0, 3.0);
-        for (int k = 0; k < 3; ++k) coords[3 * i + k] = a[k] + s * (b[k] - a[k]) + t * (c[k] - a[k]);
+        for (int k = 0; k < 3; ++k)
+          coords[3 * i + k] = a[k] + s * (b[k] - a[k]) + t * (c[k] - a[k]);
       }
       return;
     }
@@ -361,12 +397,12 @@ Decoded<Points, V> decode(const std::uint8_t* data, std::size_t size) {
 
 /// Prints every coordinate as %a and raw bits, then aborts (the fuzzer saves the input).
 template <class D>
-[[noreturn]] void report_mismatch(const char* predicate, const D& d, int adaptive, int exact) {
-  std::fprintf(stderr, "sweepcircle fuzz: %s mismatch (mode %s): adaptive %d, exact %d\n", predicate,
-               mode_name(d.mode), adaptive, exact);
+[[noreturn]] void report_mismatch(const char* what, const D& d, int got, int expected) {
+  std::fprintf(stderr, "sweepcircle fuzz: %s mismatch (mode %s): got %d, expected %d\n", what,
+               mode_name(d.mode), got, expected);
   for (int i = 0; i < D::count; ++i) {
-    std::fprintf(stderr, "  point %d coord %d = %a  (bits 0x%016llx)\n", i / D::dim, i % D::dim, d.c[i],
-                 static_cast<unsigned long long>(bits_of(d.c[i])));
+    std::fprintf(stderr, "  point %d coord %d = %a  (bits 0x%016llx)\n", i / D::dim, i % D::dim,
+                 d.c[i], static_cast<unsigned long long>(bits_of(d.c[i])));
   }
   std::fflush(stderr);
   std::abort();

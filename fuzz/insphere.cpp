@@ -9,6 +9,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Sign adaptive = AdaptiveKernel::insphere(d.p3(0), d.p3(1), d.p3(2), d.p3(3), d.p3(4));
   const Sign exact = ExactKernel<>::insphere(d.p3(0), d.p3(1), d.p3(2), d.p3(3), d.p3(4));
   if (adaptive != exact)
-    fuzz::report_mismatch("insphere", d, static_cast<int>(adaptive), static_cast<int>(exact));
+    fuzz::report_mismatch("insphere (AdaptiveKernel vs ExactKernel<>)", d,
+                          static_cast<int>(adaptive), static_cast<int>(exact));
+  // The public free function is the same predicate.
+  const Sign free_function = sweepcircle::insphere(d.p3(0), d.p3(1), d.p3(2), d.p3(3), d.p3(4));
+  if (free_function != adaptive)
+    fuzz::report_mismatch("insphere (free function)", d, static_cast<int>(free_function),
+                          static_cast<int>(adaptive));
   return 0;
 }

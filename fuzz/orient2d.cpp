@@ -9,6 +9,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Sign adaptive = AdaptiveKernel::orient2d(d.p2(0), d.p2(1), d.p2(2));
   const Sign exact = ExactKernel<>::orient2d(d.p2(0), d.p2(1), d.p2(2));
   if (adaptive != exact)
-    fuzz::report_mismatch("orient2d", d, static_cast<int>(adaptive), static_cast<int>(exact));
+    fuzz::report_mismatch("orient2d (AdaptiveKernel vs ExactKernel<>)", d,
+                          static_cast<int>(adaptive), static_cast<int>(exact));
+  // The public free function is the same predicate.
+  const Sign free_function = sweepcircle::orient2d(d.p2(0), d.p2(1), d.p2(2));
+  if (free_function != adaptive)
+    fuzz::report_mismatch("orient2d (free function)", d, static_cast<int>(free_function),
+                          static_cast<int>(adaptive));
   return 0;
 }

@@ -9,6 +9,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Sign adaptive = AdaptiveKernel::orient3d(d.p3(0), d.p3(1), d.p3(2), d.p3(3));
   const Sign exact = ExactKernel<>::orient3d(d.p3(0), d.p3(1), d.p3(2), d.p3(3));
   if (adaptive != exact)
-    fuzz::report_mismatch("orient3d", d, static_cast<int>(adaptive), static_cast<int>(exact));
+    fuzz::report_mismatch("orient3d (AdaptiveKernel vs ExactKernel<>)", d,
+                          static_cast<int>(adaptive), static_cast<int>(exact));
+  // The public free function is the same predicate.
+  const Sign free_function = sweepcircle::orient3d(d.p3(0), d.p3(1), d.p3(2), d.p3(3));
+  if (free_function != adaptive)
+    fuzz::report_mismatch("orient3d (free function)", d, static_cast<int>(free_function),
+                          static_cast<int>(adaptive));
   return 0;
 }

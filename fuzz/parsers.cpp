@@ -5,6 +5,8 @@
 // Input: byte 0 chooses the reader (and for .ele the vertex first index 0 or 1); the rest is the
 // file. The data is copied into an exactly-sized buffer without a terminating NUL, so ASan
 // catches any read past the end.
+#include <sweepcircle/io/input.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -14,8 +16,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <sweepcircle/io/input.h>
 
 namespace {
 

@@ -2,10 +2,12 @@
 // directories (recursively) through LLVMFuzzerTestOneInput, so ctest replays the corpus. A
 // target reports a failure by aborting, which fails the test.
 // Usage: fuzz_TARGET PATH...   (arguments starting with '-' are ignored, as libFuzzer flags)
+#include <unistd.h>
+
 #include <algorithm>
+#include <csignal>
 #include <cstddef>
 #include <cstdint>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -13,8 +15,6 @@
 #include <iterator>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
@@ -34,7 +34,7 @@ void run_file(const std::filesystem::path& path) {
   std::snprintf(current_input, sizeof current_input, "%s", path.c_str());
   std::ifstream file(path, std::ios::binary);
   const std::vector<char> bytes((std::istreambuf_iterator<char>(file)),
-                               std::istreambuf_iterator<char>());
+                                std::istreambuf_iterator<char>());
   // A copy in its own allocation, so ASan sees reads past the end of the input.
   std::vector<std::uint8_t> data(bytes.begin(), bytes.end());
   LLVMFuzzerTestOneInput(data.empty() ? nullptr : data.data(), data.size());

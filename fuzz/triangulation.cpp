@@ -12,6 +12,9 @@
 //
 // Input: byte 0 chooses the point-set mode, bytes 1-2 the point count (up to max_points), the
 // rest feeds the mode (fuzz_input.h's ByteReader pads with zeros).
+#include <sweepcircle/triangulation.h>
+#include <sweepcircle/verify.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -20,9 +23,6 @@
 #include <cstdlib>
 #include <exception>
 #include <vector>
-
-#include <sweepcircle/triangulation.h>
-#include <sweepcircle/verify.h>
 
 #include "fuzz_input.h"
 
@@ -66,7 +66,8 @@ bool same(const std::vector<Triangle>& s, const std::vector<Triangle>& t) {
   return true;
 }
 
-std::vector<Triangle> triangle_set(const std::vector<Point2>& p, const sweepcircle::Triangulation& t) {
+std::vector<Triangle> triangle_set(const std::vector<Point2>& p,
+                                   const sweepcircle::Triangulation& t) {
   std::vector<Triangle> out;
   for (std::size_t i = 0; i + 2 < t.triangles.size(); i += 3)
     out.push_back(normalized(p[t.triangles[i]], p[t.triangles[i + 1]], p[t.triangles[i + 2]]));
@@ -74,7 +75,8 @@ std::vector<Triangle> triangle_set(const std::vector<Point2>& p, const sweepcirc
   return out;
 }
 
-[[noreturn]] void fail(const std::vector<Point2>& p, const char* what, const std::string& detail = {}) {
+[[noreturn]] void fail(const std::vector<Point2>& p, const char* what,
+                       const std::string& detail = {}) {
   std::fprintf(stderr, "sweepcircle fuzz: triangulation: %s\n%s\n%zu points (x y as %%a, bits):\n",
                what, detail.c_str(), p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -197,7 +199,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::vector<Triangle> triangles = triangle_set(p, t);
   try {
     const std::vector<Point2> reversed(p.rbegin(), p.rend());
-    if (!same(triangles, triangle_set(reversed, triangulate<AdaptiveKernel>(reversed.data(), reversed.size()))))
+    if (!same(triangles, triangle_set(reversed, triangulate<AdaptiveKernel>(reversed.data(),
+                                                                            reversed.size()))))
       fail(p, "reversed input gives other triangles (output not canonical)");
     if (p.size() <= exact_limit &&
         !same(triangles, triangle_set(p, triangulate<ExactKernel<>>(p.data(), p.size()))))
