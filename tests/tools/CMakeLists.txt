@@ -9,7 +9,6 @@ if(TARGET sweepcircle)
   sweepcircle_add_test(tools_cli_tests SOURCES cli_test.cpp LIBS sweepcircle_io sweepcircle_point_sets)
   target_compile_definitions(tools_cli_tests PRIVATE
     SWEEPCIRCLE_CLI="$<TARGET_FILE:sweepcircle>"
-    SWEEPCIRCLE_VERSION_STRING="${PROJECT_VERSION}"
-    SWEEPCIRCLE_FIXTURES="${PROJECT_SOURCE_DIR}/tests/tools/data")
+    SWEEPCIRCLE_VERSION_STRING="${PROJECT_VERSION}")
   add_dependencies(tools_cli_tests sweepcircle)
 endif()
