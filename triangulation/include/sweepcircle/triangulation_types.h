@@ -42,6 +42,9 @@ struct Stats {
   std::uint64_t basins_found = 0;       ///< basins detected and removed
   std::uint64_t basin_triangles = 0;    ///< triangles added by basin removal
   std::uint64_t finalization_triangles = 0;  ///< triangles added while finalizing
+  /// Sites not strictly outside the frontier when their turn came (inside the first triangle,
+  /// misranked by the float sort, on an edge or on the pole), inserted at the end incrementally.
+  std::uint64_t deferred_sites = 0;
   std::size_t hash_size = 0;            ///< h
   /// Frontier size sampled over the sweep: (number of swept points, frontier size) pairs.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> frontier_samples;

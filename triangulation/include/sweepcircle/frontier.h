@@ -1,0 +1,65 @@
+// sweepcircle: the frontier -- a hash table over a circular doubly linked list (paper, Section 4,
+// Figure 10).
+//
+// The list holds the frontier vertices counter-clockwise around the pole O. For each frontier
+// vertex v, edge[v] is the half-edge v -> next[v] of the triangle inside the frontier (the
+// paper's "rightmost triangle" pointer). The table, h = 1 + floor(n / k) entries over a
+// pseudo-angle around O, holds for each bucket the last vertex put there; entries of vertices
+// that have left the frontier are skipped when read (next[v] == none). Only a hint: where a site
+// is on the frontier is decided by exact orientation tests (sweep_circle.h).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "huge_pages.h"
+#include "mesh.h"
+
+namespace sweepcircle {
+namespace detail {
+
+struct Frontier {
+  std::vector<std::uint32_t> next, prev, edge;
+  std::vector<std::uint32_t> table;
+  std::uint32_t size = 0;   // vertices on the frontier
+  std::uint32_t start = none;  // some vertex on the frontier
+
+  void init(std::uint32_t vertices, std::size_t hash_size) {
+    reserve_huge(next, vertices);
+    reserve_huge(prev, vertices);
+    reserve_huge(edge, vertices);
+    next.assign(vertices, none);
+    prev.assign(vertices, none);
+    edge.assign(vertices, none);
+    table.assign(hash_size, none);
+  }
+  bool contains(std::uint32_t v) const noexcept { return next[v] != none; }
+
+  std::uint32_t bucket(double pseudo_angle) const noexcept {
+    const auto h = static_cast<std::uint32_t>(table.size());
+    const auto b = static_cast<std::uint32_t>(pseudo_angle * h);
+    return b < h ? b : h - 1;
+  }
+
+  /// Puts v between a and b (a -> v -> b).
+  void insert_between(std::uint32_t a, std::uint32_t v, std::uint32_t b) noexcept {
+    next[a] = v;
+    prev[v] = a;
+    next[v] = b;
+    prev[b] = v;
+    ++size;
+  }
+  void remove(std::uint32_t v) noexcept {
+    const std::uint32_t a = prev[v], b = next[v];
+    next[a] = b;
+    prev[b] = a;
+    next[v] = none;
+    prev[v] = none;
+    if (start == v) start = b;
+    --size;
+  }
+};
+
+}  // namespace detail
+}  // namespace sweepcircle
