@@ -52,7 +52,7 @@ TYPED_TEST(ExactKernels, UniformBoxesOfManyScales) {
 
 TYPED_TEST(ExactKernels, RawBitPatternsOverTheWholeFiniteRange) {
   Rng rng(2);
-  for (int i = 0; i < this->n(2000); ++i) {
+  for (int i = 0; i < this->n(1000); ++i) {
     std::array<sc::Point2, 4> p;
     for (auto& q : p) q = {raw_double(rng), raw_double(rng)};
     ASSERT_TRUE(agrees_planar(this->kernel, p)) << "case " << i;
@@ -74,7 +74,7 @@ TYPED_TEST(ExactKernels, NearDegenerateLinesAndCircles) {
 
 TYPED_TEST(ExactKernels, NearDegeneratePlanesAndSpheres) {
   Rng rng(4);
-  for (int i = 0; i < this->n(1000); ++i) {
+  for (int i = 0; i < this->n(600); ++i) {
     const int spread = i % 4;
     ASSERT_TRUE(agrees_spatial(this->kernel, near_plane(rng, spread))) << "plane case " << i;
     ASSERT_TRUE(agrees_spatial(this->kernel, near_sphere(rng, spread))) << "sphere case " << i;

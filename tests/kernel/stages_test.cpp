@@ -187,4 +187,105 @@ TEST(StageCoverage, CountingOverANonStagedKernelCountsCallsOnly) {
   EXPECT_EQ(k.counts().stage(Predicate::orient2d, AdaptiveStage::filter), 0u);
 }
 
+// ---- each exact path on its own, against the oracle --------------------------------------------
+
+/// Runs the integer stage (when it applies) and the expansion ladder (when in the safe range) of
+/// every planar predicate on the four points, bypassing the filter.
+void check_paths(const std::array<sc::Point2, 4>& p, int& integer_hits, int& expansion_hits) {
+  namespace d = sc::detail;
+  const auto& [a, b, c, e] = p;
+  sc::Sign s;
+  if (d::orient2d_integer(a, b, c, s)) {
+    ++integer_hits;
+    ASSERT_EQ(s, Oracle::orient2d(a, b, c)) << "integer orient2d " << show(p);
+  }
+  if (d::incircle_integer(a, b, c, e, s)) {
+    ++integer_hits;
+    ASSERT_EQ(s, Oracle::incircle(a, b, c, e)) << "integer incircle " << show(p);
+  }
+  if (d::compare_distance_integer(a, b, c, s)) {
+    ++integer_hits;
+    ASSERT_EQ(s, Oracle::compare_distance(a, b, c)) << "integer compare_distance " << show(p);
+  }
+  if (d::safe_exponent_range<2>({a.x, a.y, b.x, b.y, c.x, c.y})) {
+    ++expansion_hits;
+    ASSERT_EQ(d::orient2d_expansion(a, b, c), Oracle::orient2d(a, b, c)) << "orient2d B-D " << show(p);
+    ASSERT_EQ(d::compare_distance_expansion(a, b, c), Oracle::compare_distance(a, b, c))
+        << "compare_distance expansion " << show(p);
+  }
+  if (d::safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, e.x, e.y})) {
+    ASSERT_EQ(d::incircle_expansion(a, b, c, e), Oracle::incircle(a, b, c, e)) << "incircle B-D " << show(p);
+    ASSERT_EQ(d::incircle_expansion_exact(a, b, c, e), Oracle::incircle(a, b, c, e))
+        << "incircle D " << show(p);
+  }
+}
+
+void check_paths3(const std::array<sc::Point3, 5>& p) {
+  namespace d = sc::detail;
+  const auto& [a, b, c, e, f] = p;
+  (void)f;
+  if (d::safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, e.x, e.y, e.z})) {
+    ASSERT_EQ(d::orient3d_expansion(a, b, c, e), Oracle::orient3d(a, b, c, e)) << "orient3d B-D " << show(p);
+    ASSERT_EQ(d::orient3d_expansion_exact(a, b, c, e), Oracle::orient3d(a, b, c, e))
+        << "orient3d D " << show(p);
+  }
+}
+
+TEST(ExactPaths, IntegerAndExpansionStagesAgreeWithOracleOnTheirOwn) {
+  Rng rng(25);
+  int integer_hits = 0, expansion_hits = 0;
+  for (int i = 0; i < cases(1500); ++i) {
+    const int spread = i % 4;
+    check_paths(near_line<4>(rng, spread), integer_hits, expansion_hits);
+    check_paths(near_circle(rng, spread), integer_hits, expansion_hits);
+    // exactly degenerate, inexact differences (mixed magnitudes)
+    std::array<sc::Point2, 4> diag;
+    for (auto& q : diag) {
+      const double x = moderate(rng) * 1e-20 + std::uniform_real_distribution<double>(-1, 1)(rng);
+      q = {x, x};
+    }
+    check_paths(diag, integer_hits, expansion_hits);
+    // raw coordinates near each other in exponent, any scale (integer stage's edge cases)
+    const int e = std::uniform_int_distribution<int>(-1000, 1000)(rng);
+    std::array<sc::Point2, 4> close;
+    for (auto& q : close)
+      q = {std::ldexp(std::uniform_real_distribution<double>(-2, 2)(rng), e),
+           std::ldexp(std::uniform_real_distribution<double>(-2, 2)(rng), e + (i % 11))};
+    check_paths(close, integer_hits, expansion_hits);
+    check_paths3(near_plane(rng, spread));
+    std::array<sc::Point3, 5> flat;
+    for (auto& q : flat) {
+      const double x = moderate(rng) * 1e-20 + std::uniform_real_distribution<double>(-1, 1)(rng);
+      q = {x, std::uniform_real_distribution<double>(-1, 1)(rng), x};
+    }
+    check_paths3(flat);
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GT(integer_hits, 100);
+  EXPECT_GT(expansion_hits, 100);
+}
+
+TEST(ExactPaths, IntegerStageWindowEdges) {
+  namespace d = sc::detail;
+  sc::Sign s;
+  const double top = std::nextafter(1024.0, 0.0);  // exponent 9 above 1.0: spread 9
+  EXPECT_TRUE(d::orient2d_integer({1.0, top}, {top, 1.0}, {-top, 0.0}, s));
+  EXPECT_EQ(s, Oracle::orient2d({1.0, top}, {top, 1.0}, {-top, 0.0}));
+  EXPECT_FALSE(d::orient2d_integer({1.0, 1024.0}, {1.0, 1.0}, {0.0, 0.0}, s));  // spread 10
+  EXPECT_FALSE(d::incircle_integer({1.0, top}, {top, 1.0}, {-top, 0.0}, {0.0, 1.0}, s));  // > 8
+  EXPECT_FALSE(d::orient2d_integer({std::numeric_limits<double>::denorm_min(), 0.0}, {1, 1}, {2, 2}, s));
+  EXPECT_TRUE(d::orient2d_integer({0.0, -0.0}, {0.0, 0.0}, {-0.0, 0.0}, s));
+  EXPECT_EQ(s, sc::Sign::zero);
+  // Near DBL_MAX the integers are exact where doubles overflow.
+  const double m = std::numeric_limits<double>::max();
+  const sc::Point2 a{m, m}, b{-m, std::nextafter(m, 0.0)}, c{std::nextafter(-m, 0.0), -m},
+      e{std::nextafter(m, 0.0), -m};
+  ASSERT_TRUE(d::orient2d_integer(a, b, c, s));
+  EXPECT_EQ(s, Oracle::orient2d(a, b, c));
+  ASSERT_TRUE(d::incircle_integer(a, b, c, e, s));
+  EXPECT_EQ(s, Oracle::incircle(a, b, c, e));
+  ASSERT_TRUE(d::compare_distance_integer(a, b, c, s));
+  EXPECT_EQ(s, Oracle::compare_distance(a, b, c));
+}
+
 }  // namespace

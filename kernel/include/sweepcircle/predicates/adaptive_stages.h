@@ -1,6 +1,9 @@
 // sweepcircle: the out-of-line stages of AdaptiveKernel, run after the stage-A filter failed.
 //
-// Ladder (Shewchuk 1997, Section 4.3), each rung ending in the same exit test:
+// For orient2d, incircle and compare_distance, an exact fixed-width integer evaluation comes
+// first when the call's coordinates have close exponents (integer_stage.h): it is exact and
+// cheap, and settles most near-degenerate calls. Otherwise, or for the other predicates, the
+// ladder (Shewchuk 1997, Section 4.3), each rung ending in the same exit test:
 //   B  the exact determinant of the rounded differences as an expansion, estimated, with bound B;
 //      exact outright when every difference was exact (all tails zero);
 //   C  plus the first-order correction from the differences' tails, in double, with bound C;
@@ -21,10 +24,13 @@
 #include "../exact_kernel.h"
 #include "../expansion.h"
 #include "../types.h"
+#include "integer_stage.h"
 
 namespace sweepcircle {
 
 /// Which stage of the adaptive ladder settled a call (reported to Counting).
+/// filter: stage A; expansion: the exact fixed-width stages (integers or floating-point
+/// expansions, B to D); big_number: Boost.Multiprecision, outside the safe exponent range.
 enum class AdaptiveStage : int { filter = 0, expansion = 1, big_number = 2 };
 inline constexpr int adaptive_stage_count = 3;
 
@@ -110,14 +116,9 @@ inline expansion::Expansion<4> minor2(double x1, double y2, double x2, double y1
 
 // ---- orient2d ------------------------------------------------------------------------------------
 
-SWEEPCIRCLE_NOINLINE inline Sign orient2d_adapt(const Point2& a, const Point2& b, const Point2& c,
-                                                AdaptiveStage* stage) noexcept {
+/// Stages B, C, D of orient2d; requires safe_exponent_range<2> of the coordinates.
+inline Sign orient2d_expansion(const Point2& a, const Point2& b, const Point2& c) noexcept {
   using namespace expansion;
-  if (!safe_exponent_range<2>({a.x, a.y, b.x, b.y, c.x, c.y})) {
-    report(stage, AdaptiveStage::big_number);
-    return ExactKernel<DefaultExactInteger>::orient2d(a, b, c);
-  }
-  report(stage, AdaptiveStage::expansion);
   const double acx = a.x - c.x, bcx = b.x - c.x, acy = a.y - c.y, bcy = b.y - c.y;
 
   // Stage B
@@ -156,6 +157,21 @@ SWEEPCIRCLE_NOINLINE inline Sign orient2d_adapt(const Point2& a, const Point2& b
   return sign_of(D[dl - 1]);
 }
 
+SWEEPCIRCLE_NOINLINE inline Sign orient2d_adapt(const Point2& a, const Point2& b, const Point2& c,
+                                                AdaptiveStage* stage) noexcept {
+  Sign fixed;
+  if (orient2d_integer(a, b, c, fixed)) {
+    report(stage, AdaptiveStage::expansion);
+    return fixed;
+  }
+  if (!safe_exponent_range<2>({a.x, a.y, b.x, b.y, c.x, c.y})) {
+    report(stage, AdaptiveStage::big_number);
+    return ExactKernel<DefaultExactInteger>::orient2d(a, b, c);
+  }
+  report(stage, AdaptiveStage::expansion);
+  return orient2d_expansion(a, b, c);
+}
+
 // ---- incircle ------------------------------------------------------------------------------------
 
 /// Stage D of incircle: the determinant of the exact differences, as one expansion.
@@ -174,14 +190,10 @@ SWEEPCIRCLE_NOINLINE inline Sign incircle_expansion_exact(const Point2& a, const
   return exact_sign((alift * bc + blift * ca) + clift * ab);
 }
 
-SWEEPCIRCLE_NOINLINE inline Sign incircle_adapt(const Point2& a, const Point2& b, const Point2& c,
-                                                const Point2& d, AdaptiveStage* stage) noexcept {
+/// Stages B, C, D of incircle; requires safe_exponent_range<4> of the coordinates.
+inline Sign incircle_expansion(const Point2& a, const Point2& b, const Point2& c,
+                               const Point2& d) noexcept {
   using namespace expansion;
-  if (!safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y})) {
-    report(stage, AdaptiveStage::big_number);
-    return ExactKernel<DefaultExactInteger>::incircle(a, b, c, d);
-  }
-  report(stage, AdaptiveStage::expansion);
   const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
   const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
 
@@ -221,6 +233,21 @@ SWEEPCIRCLE_NOINLINE inline Sign incircle_adapt(const Point2& a, const Point2& b
   return incircle_expansion_exact(a, b, c, d);
 }
 
+SWEEPCIRCLE_NOINLINE inline Sign incircle_adapt(const Point2& a, const Point2& b, const Point2& c,
+                                                const Point2& d, AdaptiveStage* stage) noexcept {
+  Sign fixed;
+  if (incircle_integer(a, b, c, d, fixed)) {
+    report(stage, AdaptiveStage::expansion);
+    return fixed;
+  }
+  if (!safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y})) {
+    report(stage, AdaptiveStage::big_number);
+    return ExactKernel<DefaultExactInteger>::incircle(a, b, c, d);
+  }
+  report(stage, AdaptiveStage::expansion);
+  return incircle_expansion(a, b, c, d);
+}
+
 // ---- orient3d ------------------------------------------------------------------------------------
 
 SWEEPCIRCLE_NOINLINE inline Sign orient3d_expansion_exact(const Point3& a, const Point3& b,
@@ -236,14 +263,10 @@ SWEEPCIRCLE_NOINLINE inline Sign orient3d_expansion_exact(const Point3& a, const
   return exact_sign((bc * adz + ca * bdz) + ab * cdz);
 }
 
-SWEEPCIRCLE_NOINLINE inline Sign orient3d_adapt(const Point3& a, const Point3& b, const Point3& c,
-                                                const Point3& d, AdaptiveStage* stage) noexcept {
+/// Stages B, C, D of orient3d; requires safe_exponent_range<3> of the coordinates.
+inline Sign orient3d_expansion(const Point3& a, const Point3& b, const Point3& c,
+                               const Point3& d) noexcept {
   using namespace expansion;
-  if (!safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z})) {
-    report(stage, AdaptiveStage::big_number);
-    return ExactKernel<DefaultExactInteger>::orient3d(a, b, c, d);
-  }
-  report(stage, AdaptiveStage::expansion);
   const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
   const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
   const double adz = a.z - d.z, bdz = b.z - d.z, cdz = c.z - d.z;
@@ -280,6 +303,16 @@ SWEEPCIRCLE_NOINLINE inline Sign orient3d_adapt(const Point3& a, const Point3& b
 
   // Stage D
   return orient3d_expansion_exact(a, b, c, d);
+}
+
+SWEEPCIRCLE_NOINLINE inline Sign orient3d_adapt(const Point3& a, const Point3& b, const Point3& c,
+                                                const Point3& d, AdaptiveStage* stage) noexcept {
+  if (!safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z})) {
+    report(stage, AdaptiveStage::big_number);
+    return ExactKernel<DefaultExactInteger>::orient3d(a, b, c, d);
+  }
+  report(stage, AdaptiveStage::expansion);
+  return orient3d_expansion(a, b, c, d);
 }
 
 // ---- insphere ------------------------------------------------------------------------------------
@@ -380,18 +413,28 @@ inline Sign insphere_filtered(const Point3& a, const Point3& b, const Point3& c,
 
 // ---- compare_distance ----------------------------------------------------------------------------
 
+/// compare_distance as one exact expansion; requires safe_exponent_range<2>.
+inline Sign compare_distance_expansion(const Point2& o, const Point2& p, const Point2& q) noexcept {
+  using namespace expansion;
+  const auto pox = difference(p.x, o.x), poy = difference(p.y, o.y);
+  const auto qox = difference(q.x, o.x), qoy = difference(q.y, o.y);
+  return exact_sign((pox * pox + poy * poy) - (qox * qox + qoy * qoy));
+}
+
 SWEEPCIRCLE_NOINLINE inline Sign compare_distance_adapt(const Point2& o, const Point2& p,
                                                         const Point2& q,
                                                         AdaptiveStage* stage) noexcept {
-  using namespace expansion;
+  Sign fixed;
+  if (compare_distance_integer(o, p, q, fixed)) {
+    report(stage, AdaptiveStage::expansion);
+    return fixed;
+  }
   if (!safe_exponent_range<2>({o.x, o.y, p.x, p.y, q.x, q.y})) {
     report(stage, AdaptiveStage::big_number);
     return ExactKernel<DefaultExactInteger>::compare_distance(o, p, q);
   }
   report(stage, AdaptiveStage::expansion);
-  const auto pox = difference(p.x, o.x), poy = difference(p.y, o.y);
-  const auto qox = difference(q.x, o.x), qoy = difference(q.y, o.y);
-  return exact_sign((pox * pox + poy * poy) - (qox * qox + qoy * qoy));
+  return compare_distance_expansion(o, p, q);
 }
 
 }  // namespace detail

@@ -1,0 +1,154 @@
+// sweepcircle: the fixed-width integer stage of orient2d, incircle and compare_distance.
+//
+// When the coordinates of one call have close binary exponents (the common case of
+// near-degenerate input: points of one region, integers, the classroom grid), they are all
+// integers on the common grid 2^E of the smallest one: c = X 2^E with |X| < 2^bits. The
+// determinants are homogeneous, so sign(det(c)) == sign(det(X)), and det(X) is evaluated
+// exactly in int64 / __int128 / a 256-bit magnitude, which is much faster than expansions.
+//
+// Width bookkeeping (|X| < 2^b):
+//   orient2d          b = 62: differences < 2^63 (int64), products < 2^126 (__int128), compared
+//   compare_distance  b = 62: squares < 2^126, sums of two < 2^127 (unsigned __int128), compared
+//   incircle          b = 61: differences < 2^62, lifts and minors < 2^125 (__int128),
+//                     lift * |minor| < 2^250, sums of three < 2^252 (256-bit magnitudes)
+// A double with biased exponent field f is M 2^(f - 1075) with 2^52 <= M < 2^53, so
+// |X| < 2^(53 + f - fmin): the stage applies when fmax - fmin <= b - 53. Subnormal coordinates
+// (field 0) are left to the other stages.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "../types.h"
+
+namespace sweepcircle {
+namespace detail {
+
+__extension__ typedef __int128 int128_t;
+__extension__ typedef unsigned __int128 uint128_t;
+
+/// X[i] = v[i] / 2^E exactly, E the grid of the smallest nonzero |v[i]|, when every nonzero value
+/// is normal and |X[i]| < 2^Bits; false otherwise (X unspecified).
+template <int Bits, int N>
+bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
+  static_assert(Bits >= 53 && Bits <= 62, "a 53-bit mantissa shifted into an int64");
+  std::uint64_t bits[N];
+  int lo = 2047, hi = -1;  // hi stays -1 when every value is zero
+  for (int i = 0; i < N; ++i) {
+    std::memcpy(&bits[i], &v[i], sizeof bits[i]);
+    const int f = static_cast<int>((bits[i] >> 52) & 0x7ff);
+    if ((bits[i] << 1) == 0) continue;  // +-0
+    lo = f < lo ? f : lo;
+    hi = f > hi ? f : hi;
+  }
+  if (hi < 0) {  // all zero
+    for (auto& x : X) x = 0;
+    return true;
+  }
+  if (lo == 0 || hi - lo > Bits - 53) return false;
+  for (int i = 0; i < N; ++i) {
+    if ((bits[i] << 1) == 0) {
+      X[i] = 0;
+      continue;
+    }
+    const int f = static_cast<int>((bits[i] >> 52) & 0x7ff);
+    const std::int64_t m =
+        static_cast<std::int64_t>((bits[i] & 0x000fffffffffffffULL) | 0x0010000000000000ULL)
+        << (f - lo);
+    X[i] = (bits[i] >> 63) ? -m : m;
+  }
+  return true;
+}
+
+template <class T>
+Sign compare(const T& l, const T& r) noexcept {
+  return l > r ? Sign::positive : (l < r ? Sign::negative : Sign::zero);
+}
+
+/// An unsigned 256-bit magnitude, little-endian 64-bit words.
+struct U256 {
+  std::uint64_t w[4];
+};
+
+inline U256 mul_128x128(uint128_t a, uint128_t b) noexcept {
+  const std::uint64_t a0 = static_cast<std::uint64_t>(a), a1 = static_cast<std::uint64_t>(a >> 64);
+  const std::uint64_t b0 = static_cast<std::uint64_t>(b), b1 = static_cast<std::uint64_t>(b >> 64);
+  const uint128_t p00 = static_cast<uint128_t>(a0) * b0, p01 = static_cast<uint128_t>(a0) * b1;
+  const uint128_t p10 = static_cast<uint128_t>(a1) * b0, p11 = static_cast<uint128_t>(a1) * b1;
+  const uint128_t mid = (p00 >> 64) + static_cast<std::uint64_t>(p01) + static_cast<std::uint64_t>(p10);
+  const uint128_t mid2 = (mid >> 64) + (p01 >> 64) + (p10 >> 64) + static_cast<std::uint64_t>(p11);
+  return {{static_cast<std::uint64_t>(p00), static_cast<std::uint64_t>(mid),
+           static_cast<std::uint64_t>(mid2),
+           static_cast<std::uint64_t>((mid2 >> 64) + (p11 >> 64))}};
+}
+
+/// s += t (the callers' sums stay below 2^252: no carry out).
+inline void add_to(U256& s, const U256& t) noexcept {
+  std::uint64_t carry = 0;
+  for (int i = 0; i < 4; ++i) {
+    const uint128_t x = static_cast<uint128_t>(s.w[i]) + t.w[i] + carry;
+    s.w[i] = static_cast<std::uint64_t>(x);
+    carry = static_cast<std::uint64_t>(x >> 64);
+  }
+}
+
+inline Sign compare(const U256& l, const U256& r) noexcept {
+  for (int i = 3; i >= 0; --i)
+    if (l.w[i] != r.w[i]) return l.w[i] > r.w[i] ? Sign::positive : Sign::negative;
+  return Sign::zero;
+}
+
+inline int128_t wide_product(std::int64_t a, std::int64_t b) noexcept {
+  return static_cast<int128_t>(a) * b;
+}
+
+/// orient2d exactly in integers, or false when the exponents are too far apart.
+inline bool orient2d_integer(const Point2& a, const Point2& b, const Point2& c, Sign& out) noexcept {
+  std::int64_t X[6];
+  if (!to_common_grid<62>({a.x, a.y, b.x, b.y, c.x, c.y}, X)) return false;
+  const std::int64_t acx = X[0] - X[4], acy = X[1] - X[5], bcx = X[2] - X[4], bcy = X[3] - X[5];
+  out = compare(wide_product(acx, bcy), wide_product(acy, bcx));
+  return true;
+}
+
+/// compare_distance exactly in integers, or false when the exponents are too far apart.
+inline bool compare_distance_integer(const Point2& o, const Point2& p, const Point2& q,
+                                     Sign& out) noexcept {
+  std::int64_t X[6];
+  if (!to_common_grid<62>({o.x, o.y, p.x, p.y, q.x, q.y}, X)) return false;
+  const std::int64_t pox = X[2] - X[0], poy = X[3] - X[1], qox = X[4] - X[0], qoy = X[5] - X[1];
+  const uint128_t sp = static_cast<uint128_t>(wide_product(pox, pox)) + static_cast<uint128_t>(wide_product(poy, poy));
+  const uint128_t sq = static_cast<uint128_t>(wide_product(qox, qox)) + static_cast<uint128_t>(wide_product(qoy, qoy));
+  out = compare(sp, sq);
+  return true;
+}
+
+/// incircle exactly in integers, or false when the exponents are too far apart.
+inline bool incircle_integer(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
+                             Sign& out) noexcept {
+  std::int64_t X[8];
+  if (!to_common_grid<61>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y}, X)) return false;
+  const std::int64_t adx = X[0] - X[6], ady = X[1] - X[7], bdx = X[2] - X[6];
+  const std::int64_t bdy = X[3] - X[7], cdx = X[4] - X[6], cdy = X[5] - X[7];
+  const int128_t alift = wide_product(adx, adx) + wide_product(ady, ady);
+  const int128_t blift = wide_product(bdx, bdx) + wide_product(bdy, bdy);
+  const int128_t clift = wide_product(cdx, cdx) + wide_product(cdy, cdy);
+  const int128_t bc = wide_product(bdx, cdy) - wide_product(cdx, bdy);
+  const int128_t ca = wide_product(cdx, ady) - wide_product(adx, cdy);
+  const int128_t ab = wide_product(adx, bdy) - wide_product(bdx, ady);
+  // det = alift bc + blift ca + clift ab: positive and negative terms summed apart.
+  U256 pos{{0, 0, 0, 0}}, neg{{0, 0, 0, 0}};
+  auto term = [&](int128_t lift, int128_t minor) {
+    if (minor == 0 || lift == 0) return;
+    const uint128_t m = static_cast<uint128_t>(minor < 0 ? -minor : minor);
+    add_to(minor < 0 ? neg : pos, mul_128x128(static_cast<uint128_t>(lift), m));
+  };
+  term(alift, bc);
+  term(blift, ca);
+  term(clift, ab);
+  out = compare(pos, neg);
+  return true;
+}
+
+}  // namespace detail
+}  // namespace sweepcircle
