@@ -529,14 +529,18 @@ inline VerifyReport verify_arrays(const Point2* points, std::size_t n, const std
 
     // Exact areas: 2 * area of a polygon is the sum of cross(a, b) = ax*by - ay*bx over its
     // directed edges; the triangles' sum minus the boundary polygon's must be exactly zero.
+    // A twinned pair a -> b, b -> a adds cross(a, b) + cross(b, a), the same two exact products
+    // with opposite signs, so it is skipped: what is left to sum exactly is the unpaired
+    // half-edges (the boundary's, cancelled by the polygon) and the overused ones.
     ExactProductSum sum;
     double approx_triangles = 0, approx_boundary = 0;
     for (std::size_t e = 0; e < E; ++e) {
       if (state[e / 3] == tri_excluded) continue;
       const Point2 &p = points[tri[e]], &q = points[dest(static_cast<std::uint32_t>(e))];
+      approx_triangles += p.x * q.y - p.y * q.x;
+      if (twin[e] != none) continue;
       sum.add_product(p.x, q.y, false);
       sum.add_product(p.y, q.x, true);
-      approx_triangles += p.x * q.y - p.y * q.x;
     }
     for (std::size_t i = 0; i < b; ++i) {
       const Point2 &p = points[cycle[i]], &q = points[cycle[(i + 1) % b]];
