@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <map>
-#include <set>
 #include <utility>
 #include <vector>
 
@@ -15,6 +13,8 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <sweepcircle/types.h>
+
+#include "family_cases.h"  // coordinate_triangles
 
 namespace sweepcircle_test {
 
@@ -36,27 +36,6 @@ inline std::vector<std::uint32_t> cgal_delaunay(const std::vector<sweepcircle::P
   for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
     for (int k = 0; k < 3; ++k) triangles.push_back(f->vertex(k)->info());
   return triangles;
-}
-
-/// A triangle as coordinates, rotated so its lexicographically smallest vertex comes first
-/// (orientation kept): the same triangle from two programs compares equal whatever indices
-/// and rotation they chose.
-using CoordinateTriangle = std::array<std::pair<double, double>, 3>;
-
-inline std::set<CoordinateTriangle> coordinate_triangles(const std::vector<sweepcircle::Point2>& points,
-                                                        const std::vector<std::uint32_t>& triangles) {
-  std::set<CoordinateTriangle> out;
-  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-    CoordinateTriangle c;
-    for (int k = 0; k < 3; ++k) {
-      const sweepcircle::Point2& p = points[triangles[t + k]];
-      c[k] = {p.x, p.y};
-    }
-    const auto smallest = std::min_element(c.begin(), c.end()) - c.begin();
-    std::rotate(c.begin(), c.begin() + smallest, c.end());
-    out.insert(c);
-  }
-  return out;
 }
 
 }  // namespace sweepcircle_test
