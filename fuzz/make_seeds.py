@@ -114,19 +114,50 @@ def write_dictionary():
             esc = "".join("\\x%02x" % b for b in struct.pack("<d", v))
             f.write('d_%s="%s"\n' % (v.hex().replace("-", "m").replace(".", "_").replace("+", ""), esc))
 
+def triangulation_seeds(rng):
+    """fuzz/triangulation.cpp's format: mode byte, u16 point count, then the mode's bytes."""
+    def raw_points(points):
+        return bytes([0]) + struct.pack("<H", len(points)) + raw(flat(points))[1:]
+    grid = [(x, y) for y in range(4) for x in range(4)]       # classroom grid: all cocircular 4s
+    circle = [(3, 4), (5, 0), (-4, 3), (0, -5), (4, -3), (-3, -4), (0, 5), (-5, 0)]
+    out = [raw_points([]), raw_points([(1, 2)]), raw_points([(1, 2), (3, 4)]),
+           raw_points([(0, 0), (1, 1), (2, 2), (3, 3)]),             # collinear: no triangles
+           raw_points([(0, 0), (1, 0), (0, 1), (0, 0), (1, 0)]),     # repeated points
+           raw_points([(0, 0), (1, 0), (float("nan"), 1)]),          # InvalidInputError
+           raw_points([(0, 0), (math.inf, 0), (0, 1)]),
+           raw_points([(-0.0, 0.0), (0.0, -0.0), (1, 0), (0, 1)])]   # signed zeros are equal
+    for base in (grid, circle):
+        for sc in SCALES:
+            out.append(raw_points([(x * sc, y * sc) for x, y in base]))
+        out.append(raw_points([(x + 2.0 ** 52, y + 2.0 ** 52) for x, y in base]))
+    # Lattice mode: k, exponent selector (e + 1074), offset shift, offset mantissas, points.
+    for k, e, shift, n in [(9, 0, 0, 100), (16, -1074, 0, 400), (7, 990, 0, 200),
+                           (12, -20, 60, 300), (5, 0, 54, 60), (15, 0, 0, 2500)]:
+        out.append(bytes([1]) + struct.pack("<H", n) + bytes([k - 2]) + struct.pack("<H", e + 1074) +
+                   bytes([shift]) + struct.pack("<HH", 12345, 54321) +
+                   bytes(rng.randrange(256) for _ in range(2 * n)))
+    for mode, n in [(1, 64), (1, 500), (2, 100), (2, 1600), (3, 300), (4, 40), (4, 400)]:
+        out.append(bytes([mode]) + struct.pack("<H", n) +
+                   bytes(rng.randrange(256) for _ in range(2 * n + 16)))
+    return out
+
+def write_seeds(target, seeds):
+    d = os.path.join(HERE, "corpus", target)
+    os.makedirs(d, exist_ok=True)
+    for name in os.listdir(d):
+        if name.startswith("seed-"):
+            os.remove(os.path.join(d, name))
+    for i, data in enumerate(seeds):
+        with open(os.path.join(d, "seed-%03d" % i), "wb") as f:
+            f.write(data)
+    print(target, len(os.listdir(d)))
+
 def main():
     write_dictionary()
     rng = random.Random(20261213)
     for target in BASES:
-        d = os.path.join(HERE, "corpus", target)
-        os.makedirs(d, exist_ok=True)
-        for name in os.listdir(d):
-            if name.startswith("seed-"):
-                os.remove(os.path.join(d, name))
-        for i, data in enumerate(seeds_for(target, rng)):
-            with open(os.path.join(d, "seed-%03d" % i), "wb") as f:
-                f.write(data)
-        print(target, len(os.listdir(d)))
+        write_seeds(target, seeds_for(target, rng))
+    write_seeds("triangulation", triangulation_seeds(random.Random(7)))
 
 if __name__ == "__main__":
     main()

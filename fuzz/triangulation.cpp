@@ -103,12 +103,14 @@ std::vector<Point2> decode_points(const std::uint8_t* data, std::size_t size) {
       }
       break;
     }
-    case 1: {  // coarse lattice k x k, at a scale 2^e from subnormal to huge, common offset
+    case 1: {  // coarse lattice k x k, scale 2^e (subnormal to huge), offset 2^(e+shift)
       const int k = 2 + in.u8() % 15;
-      const double scale = sweepcircle::fuzz::scale_factor(in);
-      const bool offset_on = in.u8() & 1;
-      const double ox = offset_on ? sweepcircle::fuzz::with_exponent(in, in.u16()) : 0.0;
-      const double oy = offset_on ? sweepcircle::fuzz::with_exponent(in, in.u16()) : 0.0;
+      const int e = static_cast<int>(in.u16() % 2048) - 1074;
+      const double scale = std::ldexp(1.0, e);
+      // shift > 53: the offset rounds the lattice (nearly, not exactly, collinear/cocircular).
+      const int shift = in.u8() % 80;
+      const double ox = shift ? std::ldexp(1.0 + in.u16() / 65536.0, e + shift) : 0.0;
+      const double oy = shift ? std::ldexp(1.0 + in.u16() / 65536.0, e + shift) : 0.0;
       for (std::size_t i = 0; i < n; ++i) {
         const int x = in.u8() % k, y = in.u8() % k;
         p.push_back({ox + x * scale, oy + y * scale});
