@@ -5,3 +5,12 @@ sweepcircle_add_test(sweep_test SOURCES sweep_test.cpp
   LIBS sweepcircle::triangulation sweepcircle_point_sets CGAL)
 sweepcircle_add_test(differential_cgal_test SOURCES differential_cgal_test.cpp
   LIBS sweepcircle::triangulation sweepcircle_point_sets CGAL)
+# The fixtures live beside the source tree (CI has them); the test fails when the folder is missing.
+if(TARGET sweepcircle_io)
+  sweepcircle_add_test(fixtures_test SOURCES fixtures_test.cpp
+    LIBS sweepcircle::triangulation sweepcircle_io sweepcircle_point_sets CGAL)
+  if(TARGET fixtures_test)
+    target_compile_definitions(fixtures_test PRIVATE
+      SWEEPCIRCLE_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/../shared/fixtures")
+  endif()
+endif()
