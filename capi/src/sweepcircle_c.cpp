@@ -80,11 +80,11 @@ void copy_array(std::vector<std::uint32_t>& to, const std::uint32_t* from, std::
   if (count > 0) to.assign(from, from + count);  // from may be NULL when count is 0
 }
 
-// The C API's own limits: 2n doubles must be addressable, and every point index must fit a
-// uint32_t other than SWEEPCIRCLE_NONE. (triangulate() may refuse fewer; it says so by throwing.)
+// Refused before the points are copied (a copy of 700 million points is 11 GB): 2n doubles must
+// be addressable, and triangulate() takes at most detail::max_points (32-bit half-edge ids).
 bool too_many_points(std::size_t n) noexcept {
   return n > std::numeric_limits<std::size_t>::max() / (2 * sizeof(double)) ||
-         n >= static_cast<std::size_t>(SWEEPCIRCLE_NONE);
+         n > sweepcircle::detail::max_points;
 }
 
 // First index whose coordinates are not both finite, or no_index.
@@ -136,7 +136,8 @@ int check_points(const double* xy, std::size_t n, sweepcircle_error* error) noex
   }
   if (too_many_points(n)) {
     return fail(error, SWEEPCIRCLE_TOO_MANY_POINTS, no_index, 0,
-                "%zu points: indices must fit 32 bits", n);
+                "%zu points, more than the %zu that 32-bit half-edge ids can address", n,
+                sweepcircle::detail::max_points);
   }
   return SWEEPCIRCLE_OK;
 }

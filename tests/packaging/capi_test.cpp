@@ -265,8 +265,8 @@ TEST(CApi, TooManyPointsIsRefusedBeforeReadingThem) {
   const double xy[] = {0, 0, 1, 0, 0, 1};  // far shorter than n: must not be read
   sweepcircle_triangulation t;
   sweepcircle_error err;
-  for (std::size_t n : {std::size_t{0xffffffffu}, std::numeric_limits<std::size_t>::max() / 2,
-                        std::numeric_limits<std::size_t>::max()}) {
+  const std::size_t size_max = std::numeric_limits<std::size_t>::max();
+  for (std::size_t n : {std::size_t{715827883}, std::size_t{0xffffffffu}, size_max / 2, size_max}) {
     EXPECT_EQ(sweepcircle_triangulate(xy, n, nullptr, &t, &err), SWEEPCIRCLE_TOO_MANY_POINTS) << n;
     EXPECT_EQ(err.status, SWEEPCIRCLE_TOO_MANY_POINTS);
     EXPECT_EQ(err.index, std::numeric_limits<std::size_t>::max());

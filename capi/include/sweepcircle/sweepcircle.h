@@ -44,7 +44,7 @@ enum {
   SWEEPCIRCLE_OK = 0,
   SWEEPCIRCLE_INVALID_ARGUMENT = 1,  /* a NULL pointer where an array is needed, bad option */
   SWEEPCIRCLE_NON_FINITE_INPUT = 2,  /* a NaN or infinite coordinate; error.index names the point */
-  SWEEPCIRCLE_TOO_MANY_POINTS = 3,   /* more points than 32-bit indices can address */
+  SWEEPCIRCLE_TOO_MANY_POINTS = 3,   /* more than 715827882 points (32-bit half-edge ids) */
   SWEEPCIRCLE_OUT_OF_MEMORY = 4,
   SWEEPCIRCLE_NOT_DELAUNAY = 5,      /* sweepcircle_verify*: the triangulation is invalid */
   SWEEPCIRCLE_INTERNAL_ERROR = 6     /* a bug in sweepcircle: please report error.message */
