@@ -215,7 +215,7 @@ inline void put_stats(const Stats& st, Out& out, const std::string& frontier_fil
 }
 
 template <class Kernel>
-void run_sweep(std::vector<Point2>& points, const Spec& s, Out& out, const Kernel& kernel) {
+void run_sweep(std::vector<Point2>& points, const Spec& s, Out& out, Kernel& kernel) {
   Options o;
   o.hash_k = s.k;
   o.basin = parse_basin(s.basin);
@@ -265,11 +265,14 @@ inline int child_main(const Spec& s) {
     } else {
 #ifdef SWEEPCIRCLE_BENCH_HAVE_TRIANGULATION
       if (s.algo == "adaptive") {
-        detail::run_sweep(points, s, out, AdaptiveKernel{});
+        AdaptiveKernel kernel;
+        detail::run_sweep(points, s, out, kernel);
       } else if (s.algo == "exact") {
-        detail::run_sweep(points, s, out, ExactKernel<>{});
+        ExactKernel<> kernel;
+        detail::run_sweep(points, s, out, kernel);
       } else if (s.algo == "float") {
-        detail::run_sweep(points, s, out, FloatKernel{});
+        FloatKernel kernel;
+        detail::run_sweep(points, s, out, kernel);
       } else if (s.algo == "counting") {
         Counting<AdaptiveKernel> counting;
         detail::run_sweep(points, s, out, counting);

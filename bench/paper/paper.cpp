@@ -2,7 +2,7 @@
 // by side with CGAL's Delaunay_triangulation_2<Epick>, and writes markdown tables and gnuplot data.
 //
 //   sweepcircle_paper [--quick] [--out DIR] [--sections LIST] [--sizes LIST] [--reps N]
-//                     [--growth-max N] [--exact-max N] [--stats-n N] [--grid-n N]
+//                     [--growth-max N] [--exact-max N] [--exact-reps N] [--stats-n N] [--grid-n N]
 //                     [--k-sizes LIST] [--frontier-n N] [--timeout SECONDS]
 //   sweepcircle_paper --child key=value ...      (one measured run; used internally)
 //
@@ -48,9 +48,10 @@ struct Config {
   std::string out = "bench/results";
   std::set<std::string> sections{all_sections.begin(), all_sections.end()};
   std::vector<std::size_t> sizes = {100000, 500000, 1000000};
-  int reps = 5;
+  int reps = 3;
   std::size_t growth_max = 10000000;
   std::size_t exact_max = 1000000;
+  int exact_reps = 1;  // ExactKernel<> is slow (GMP rationals for every predicate)
   std::size_t stats_n = 1000000;
   std::size_t grid_n = 1000000;
   std::vector<std::size_t> k_sizes = {100000, 500000, 1000000};
@@ -116,6 +117,7 @@ Config parse_config(int argc, char** argv) {
     else if (a[i] == "--reps") c.reps = static_cast<int>(parse_count(value()));
     else if (a[i] == "--growth-max") c.growth_max = parse_count(value());
     else if (a[i] == "--exact-max") c.exact_max = parse_count(value());
+    else if (a[i] == "--exact-reps") c.exact_reps = static_cast<int>(parse_count(value()));
     else if (a[i] == "--stats-n") c.stats_n = parse_count(value());
     else if (a[i] == "--grid-n") c.grid_n = parse_count(value());
     else if (a[i] == "--k-sizes") c.k_sizes = parse_counts(value());
@@ -434,7 +436,7 @@ class Paper {
         for (int rep = 0; rep < c_.reps; ++rep)
           for (std::size_t j = 0; j < algos.size(); ++j) {
             const std::string& algo = algos[(j + static_cast<std::size_t>(rep)) % algos.size()];
-            if (algo == "exact" && n > c_.exact_max) continue;
+            if (algo == "exact" && (n > c_.exact_max || rep >= c_.exact_reps)) continue;
             Spec s = spec(algo, family, n, rep);
             s.verify = rep == 0 && algo != "cgal";
             s.warm = algo == "adaptive" || algo == "cgal";
@@ -445,8 +447,8 @@ class Paper {
           "median (min–max) of " + std::to_string(c_.reps) +
           " point sets per row (seeds 1.." + std::to_string(c_.reps) +
           "); all algorithms run on the same set one after the other, in rotated order. "
-          "\"warm\": a second run in the same process. ExactKernel<> only up to n = " +
-          with_commas(c_.exact_max) + ". Peak: whole-process ru_maxrss / n (includes the input "
+          "\"warm\": a second run in the same process. ExactKernel<>: " +
+          std::to_string(c_.exact_reps) + " run(s), up to n = " + with_commas(c_.exact_max) + ". Peak: whole-process ru_maxrss / n (includes the input "
           "points, 16 B/point). ✗invalid: verify found violations.\n\n";
     std::vector<std::vector<std::string>> rows;
     for (const std::string& family : families)
@@ -456,34 +458,40 @@ class Paper {
           const auto recs = select(r_, match("table1", algo, family, n));
           if (recs.empty()) continue;
           const Summary t = summarize(recs);
+          const Summary cpu = summarize(recs, "cpu");
+          const Summary base_cpu = summarize(select(r_, match("table1", "adaptive", family, n)), "cpu");
           const Summary warm = summarize(recs, "wall_warm");
           const Summary peak = summarize(recs, "maxrss_kb", 1024.0 / static_cast<double>(n));
           rows.push_back({family == "boundary" ? "boundary (T4)" : family, with_commas(n),
                           algo_label(algo), cell(t), fixed(t.median / static_cast<double>(n) * 1e9, 0),
-                          warm.runs && !std::isnan(warm.median) ? fmt(warm.median) : "—",
-                          fixed(t.median / base.median, 2), fixed(peak.median, 0)});
+                          fmt(cpu.median), warm.runs && !std::isnan(warm.median) ? fmt(warm.median) : "—",
+                          fixed(t.median / base.median, 2), fixed(cpu.median / base_cpu.median, 2),
+                          fixed(peak.median, 0)});
         }
       }
-    md += table({"set", "n", "algorithm", "seconds", "ns/point", "warm s", "÷ adaptive",
-                 "peak B/point"},
+    md += table({"set", "n", "algorithm", "wall s", "ns/point", "CPU s", "warm s", "÷ adaptive",
+                 "CPU ÷ adaptive", "peak B/point"},
                 rows);
     // The compact view: ratio of each algorithm's median to sweepcircle-adaptive's.
-    md += "\nRatio of median times to sweepcircle-adaptive (> 1: slower than adaptive):\n\n";
     std::vector<std::string> head = {"algorithm"};
     for (const std::string& family : families)
       for (std::size_t n : c_.sizes) head.push_back(family.substr(0, 4) + " " + size_name(n));
-    rows.clear();
-    for (const std::string& algo : algos) {
-      std::vector<std::string> row = {algo_label(algo)};
-      for (const std::string& family : families)
-        for (std::size_t n : c_.sizes) {
-          const Summary base = summarize(select(r_, match("table1", "adaptive", family, n)));
-          const Summary t = summarize(select(r_, match("table1", algo, family, n)));
-          row.push_back(t.runs ? fixed(t.median / base.median, 2) : "—");
-        }
-      rows.push_back(row);
+    for (const std::string key : {"wall", "cpu"}) {
+      md += std::string("\nRatio of median ") + (key == "wall" ? "wall" : "CPU") +
+            " times to sweepcircle-adaptive's (> 1: slower than adaptive):\n\n";
+      rows.clear();
+      for (const std::string& algo : algos) {
+        std::vector<std::string> row = {algo_label(algo)};
+        for (const std::string& family : families)
+          for (std::size_t n : c_.sizes) {
+            const Summary base = summarize(select(r_, match("table1", "adaptive", family, n)), key);
+            const Summary t = summarize(select(r_, match("table1", algo, family, n)), key);
+            row.push_back(t.runs ? fixed(t.median / base.median, 2) : "—");
+          }
+        rows.push_back(row);
+      }
+      md += table(head, rows);
     }
-    md += table(head, rows);
     check_triangle_counts("table1");
     end();
   }
@@ -632,21 +640,25 @@ class Paper {
     md += "One run per row (seed 1), default k = ∛n. The paper's figures are for its own 1M "
           "point sets (Section 4.3); \"first\"/\"second\" heuristic = `BasinHeuristic::angle` / "
           "`BasinHeuristic::ratio`.\n\n";
-    md += "**Table 5** — legalized triangles (triangles handed to legalization) by basin "
-          "heuristic:\n\n";
+    md += "**Table 5** — the paper's \"legalized triangles\" equal its flips (Table 5 = Table 7 "
+          "flips/site × 10^6), so our flips (legalized edges) per basin heuristic are beside them; "
+          "`Stats::legalized_triangles` (every triangle handed to legalization, which here is every "
+          "new triangle) for the second heuristic:\n\n";
     std::vector<std::vector<std::string>> rows;
     for (const Case& c : cases) {
       const PaperCounts* p = paper_for(c.label);
-      const double legal_angle = get(st[c.label]["angle"], "st_legalized");
-      const double legal_ratio = get(st[c.label]["ratio"], "st_legalized");
+      const double flips_angle = get(st[c.label]["angle"], "st_flips");
+      const double flips_ratio = get(st[c.label]["ratio"], "st_flips");
       rows.push_back({c.label, count(get(st[c.label]["ratio"], "triangles")),
-                      count(get(st[c.label]["none"], "st_legalized")), count(legal_angle),
-                      count(legal_ratio), fixed(100 * (1 - legal_ratio / legal_angle), 1) + " %",
+                      count(get(st[c.label]["none"], "st_flips")), count(flips_angle),
+                      count(flips_ratio), fixed(100 * (1 - flips_ratio / flips_angle), 1) + " %",
+                      count(get(st[c.label]["ratio"], "st_legalized")),
                       paper(p, &PaperCounts::triangles, -1), paper(p, &PaperCounts::legal_first, -1),
                       paper(p, &PaperCounts::legal_second, -1)});
     }
-    md += table({"set", "triangles", "no basins", "first (angle)", "second (ratio)",
-                 "second saves", "paper: triangles", "paper: first", "paper: second"},
+    md += table({"set", "triangles", "flips, no basins", "flips, first (angle)",
+                 "flips, second (ratio)", "second saves", "legalized triangles (second)",
+                 "paper: triangles", "paper: first", "paper: second"},
                 rows);
 
     md += "\n**Table 6** — frontier searches per site (second heuristic):\n\n";
@@ -712,8 +724,11 @@ class Paper {
         Spec s = spec("adaptive", "uniform", n, 0);
         s.k = k;
         s.stats = true;
-        const Result res = r_.run("ksweep", 0, s).result;  // copy: records may reallocate
-        if (!res.ok) continue;
+        // Two runs, the faster kept: on a shared machine the minimum is the least disturbed.
+        Result res = r_.run("ksweep", 0, s).result;  // copy: records may reallocate
+        const Result again = r_.run("ksweep", 1, s).result;
+        if (!res.ok || !again.ok) continue;
+        if (again.get("st_sec_tri") < res.get("st_sec_tri")) res = again;
         const double sites = res.get("st_sites");
         const double t = res.get("st_table") / sites, l = res.get("st_list") / sites;
         const double tri = res.get("st_sec_tri");
@@ -725,7 +740,7 @@ class Paper {
             << ' ' << t << ' ' << l << ' ' << t + l << '\n';
       }
     }
-    md += "One run per k (seed 1), statistics on. \"triangulation s\" is the sweep phase "
+    md += "Faster of two runs per k (seed 1), statistics on. \"triangulation s\" is the sweep phase "
           "(the paper's Figure 11); ns/point is the whole call. Plots: `ksweep_time.svg`, "
           "`ksweep_searches.svg`.\n\n";
     md += table({"n", "k", "h", "triangulation s", "ns/point", "table-search/site",
@@ -818,7 +833,7 @@ class Paper {
     }
     DataFile dat(c_.out + "/growth.dat",
                  "# n adaptive_ns min max cgal_ns min max adaptive_warm_ns cgal_warm_ns "
-                 "adaptive_peak_B cgal_peak_B");
+                 "adaptive_peak_B cgal_peak_B adaptive_cpu_ns cgal_cpu_ns");
     std::vector<std::vector<std::string>> rows;
     for (std::size_t n : sizes) {
       const double per = 1e9 / static_cast<double>(n);
@@ -826,23 +841,27 @@ class Paper {
       const auto g = select(r_, match("growth", "cgal", "uniform", n));
       const Summary at = summarize(a, "wall", per), gt = summarize(g, "wall", per);
       const Summary aw = summarize(a, "wall_warm", per), gw = summarize(g, "wall_warm", per);
+      const Summary ac = summarize(a, "cpu", per), gc = summarize(g, "cpu", per);
       const double bytes = 1024.0 / static_cast<double>(n);
       const Summary am = summarize(a, "maxrss_kb", bytes), gm = summarize(g, "maxrss_kb", bytes);
       const Summary ah = summarize(a, "hwm_kb", bytes), gh = summarize(g, "hwm_kb", bytes);
-      rows.push_back({with_commas(n), cell(at, 3), fmt(aw.median), cell(gt, 3), fmt(gw.median),
-                      fixed(gt.median / at.median, 2), fixed(at.median / std::log2(double(n)), 1),
+      rows.push_back({with_commas(n), cell(at, 3), fmt(ac.median), fmt(aw.median), cell(gt, 3),
+                      fmt(gc.median), fmt(gw.median), fixed(gt.median / at.median, 2),
+                      fixed(gc.median / ac.median, 2), fixed(at.median / std::log2(double(n)), 1),
                       fixed(am.median, 0), fixed(gm.median, 0), fixed(ah.median, 0),
                       fixed(gh.median, 0)});
       dat.row() << n << ' ' << at.median << ' ' << at.min << ' ' << at.max << ' ' << gt.median << ' '
           << gt.min << ' ' << gt.max << ' ' << aw.median << ' ' << gw.median << ' ' << am.median
-          << ' ' << gm.median << '\n';
+          << ' ' << gm.median << ' ' << ac.median << ' ' << gc.median << '\n';
     }
-    md += "ns per point, median (min–max) of the cold runs (fresh process), and of a warm second "
-          "run in the same process; reps: " + std::to_string(c_.reps) + " (at most 3 from 4e6). "
+    md += "ns per point, median (min–max) of the wall time of the cold runs (fresh process), the "
+          "median CPU time (user + system) of the same runs, and the median wall time of a warm "
+          "second run in the same process; reps: " + std::to_string(c_.reps) + " (at most 3 from 4e6). "
           "Peak: whole-process ru_maxrss / n, and the peak resident set during the call alone "
           "(VmHWM after a reset, input resident: 16 B/point for both). Plots: `growth.svg`, "
           "`memory.svg`.\n\n";
-    md += table({"n", "sweepcircle ns/pt", "warm", "CGAL ns/pt", "warm", "CGAL ÷ sweepcircle",
+    md += table({"n", "sweepcircle ns/pt", "CPU", "warm", "CGAL ns/pt", "CPU", "warm",
+                 "CGAL ÷ sweepcircle", "CPU: CGAL ÷ sweepcircle",
                  "sweepcircle ns/pt ÷ log2 n", "sweepcircle peak B/pt", "CGAL peak B/pt",
                  "sweepcircle B/pt during call", "CGAL B/pt during call"},
                 rows);
@@ -873,22 +892,35 @@ class Paper {
   /// Every algorithm must produce as many triangles as CGAL on the same point set (2n - b - 2,
   /// whatever the triangulation): a cheap cross-check of each run against another program.
   void check_triangle_counts(const std::string& section) {
+    std::set<std::string> seen;
+    int float_runs = 0, float_mismatches = 0;
     for (const Record& r : r_.records) {
       if (r.section != section || r.spec.algo == "cgal" || !r.result.ok) continue;
-      for (const Record& g : r_.records)
-        if (g.section == section && g.spec.algo == "cgal" && g.result.ok &&
-            g.spec.family == r.spec.family && g.spec.n == r.spec.n && g.spec.seed == r.spec.seed &&
-            g.spec.tilt == r.spec.tilt &&
-            g.result.get("triangles") != r.result.get("triangles")) {
+      for (const Record& g : r_.records) {
+        if (g.section != section || g.spec.algo != "cgal" || !g.result.ok ||
+            g.spec.family != r.spec.family || g.spec.n != r.spec.n || g.spec.seed != r.spec.seed ||
+            g.spec.tilt != r.spec.tilt)
+          continue;
+        const bool same = g.result.get("triangles") == r.result.get("triangles");
+        if (!robust(r.spec.algo)) {
+          ++float_runs;
+          float_mismatches += !same;
+        } else if (!same) {
           const std::string m = section + ": " + r.spec.algo + " " + r.spec.family + " n=" +
                                 std::to_string(r.spec.n) + " seed=" + std::to_string(r.spec.seed) +
                                 " tilt=" + fmt(r.spec.tilt) + ": " + fmt(r.result.get("triangles"), 12) +
                                 " triangles, CGAL " + fmt(g.result.get("triangles"), 12);
-          md += "\n**Triangle count differs from CGAL's**: " + m + "\n";
-          if (robust(r.spec.algo)) r_.problems.push_back(m);
-          break;
+          if (seen.insert(m).second) {
+            md += "\n**Triangle count differs from CGAL's**: " + m + "\n";
+            r_.problems.push_back(m);
+          }
         }
+        break;
+      }
     }
+    if (float_runs)
+      md += "\nFloatKernel: triangle count differs from CGAL's in " + std::to_string(float_mismatches) +
+            " of " + std::to_string(float_runs) + " runs (expected: it is the non-robust baseline).\n";
   }
 
   static std::string count(double v) {

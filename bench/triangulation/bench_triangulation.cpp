@@ -134,21 +134,27 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const std::string name = r.benchmark_name();  // algo/set/n[/real_time]
       const auto a = name.find('/'), b = name.find('/', a + 1), e = name.find('/', b + 1);
       const std::string algo = name.substr(0, a), key = name.substr(a + 1, e == std::string::npos ? e : e - a - 1);
-      const double ns = r.real_accumulated_time / static_cast<double>(r.iterations) /
-                        points->second.value * 1e9;
-      ns_[key][algo].push_back(ns);
+      const double per = 1e9 / static_cast<double>(r.iterations) / points->second.value;
+      ns_[key][algo].push_back(r.real_accumulated_time * per);
+      cpu_ns_[key][algo].push_back(r.cpu_accumulated_time * per);
       if (std::find(order_.begin(), order_.end(), key) == order_.end()) order_.push_back(key);
     }
   }
 
   void Finalize() override {
-    std::printf("\n%-22s %16s %16s %18s\n", "set/n", "sweepcircle ns/pt", "CGAL ns/pt",
-                "CGAL / sweepcircle");
+    // Wall time is what a user waits; CPU time is less disturbed by other processes on a
+    // shared machine (it still includes their cache and memory-bandwidth interference).
+    std::printf("\n%-20s %12s %12s %8s   %12s %12s %8s\n", "set/n", "sweep ns/pt", "CGAL ns/pt",
+                "ratio", "sweep CPU", "CGAL CPU", "ratio");
     for (const std::string& key : order_) {
       auto& m = ns_[key];
-      const double s = median(m["sweepcircle"]), c = median(m["cgal"]);
-      std::printf("%-22s %16.1f %16.1f %18.2f\n", key.c_str(), s, c, c / s);
+      auto& c = cpu_ns_[key];
+      const double sw = median(m["sweepcircle"]), cw = median(m["cgal"]);
+      const double sc = median(c["sweepcircle"]), cc = median(c["cgal"]);
+      std::printf("%-20s %12.1f %12.1f %8.2f   %12.1f %12.1f %8.2f\n", key.c_str(), sw, cw, cw / sw,
+                  sc, cc, cc / sc);
     }
+    std::printf("(ratio: CGAL / sweepcircle; medians over repetitions)\n");
     if (errors_) std::printf("\n%d benchmark(s) failed\n", errors_);
   }
 
@@ -160,7 +166,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::sort(v.begin(), v.end());
     return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
   }
-  std::map<std::string, std::map<std::string, std::vector<double>>> ns_;
+  std::map<std::string, std::map<std::string, std::vector<double>>> ns_, cpu_ns_;
   std::vector<std::string> order_;
   int errors_ = 0;
 };
