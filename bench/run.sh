@@ -18,10 +18,12 @@ for a in "$@"; do [ "$a" = --quick ] && quick=1; done
 if [ "$quick" = 1 ]; then out=${OUT:-$build/quick-results}; else out=${OUT:-bench/results}; fi
 
 scripts/setup.sh
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSWEEPCIRCLE_WERROR=ON >/dev/null
+# Tests and tools are not needed here; leaving them out keeps the configure step short.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSWEEPCIRCLE_WERROR=ON \
+  -DSWEEPCIRCLE_BUILD_TESTS=OFF -DSWEEPCIRCLE_BUILD_TOOLS=OFF >/dev/null
 cmake --build "$build" --target sweepcircle_paper -j "${JOBS:-2}"
 mkdir -p "$out"
-SWEEPCIRCLE_BENCH_COMMIT=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+SWEEPCIRCLE_BENCH_COMMIT=${SWEEPCIRCLE_BENCH_COMMIT:-$(git rev-parse --short HEAD 2>/dev/null || echo unknown)}
 export SWEEPCIRCLE_BENCH_COMMIT
 status=0
 "$build/bench/paper/sweepcircle_paper" --out "$out" "$@" || status=$?

@@ -50,7 +50,7 @@ struct Config {
   std::vector<std::size_t> sizes = {100000, 500000, 1000000};
   int reps = 3;
   std::size_t growth_max = 10000000;
-  std::size_t exact_max = 1000000;
+  std::size_t exact_max = 100000;
   int exact_reps = 1;  // ExactKernel<> is slow (GMP rationals for every predicate)
   std::size_t stats_n = 1000000;
   std::size_t grid_n = 1000000;
