@@ -109,7 +109,8 @@ std::vector<Point2> to_points(const double* xy, std::size_t n) {
 }
 
 // The exception in flight, as a status. Called only from catch blocks.
-int translate_current_exception(sweepcircle_error* error, const double* xy, std::size_t n) noexcept {
+int translate_current_exception(sweepcircle_error* error, const double* xy,
+                                std::size_t n) noexcept {
   try {
     throw;
   } catch (const sweepcircle::InvalidInputError& e) {
@@ -126,7 +127,8 @@ int translate_current_exception(sweepcircle_error* error, const double* xy, std:
   } catch (const std::exception& e) {
     return fail(error, SWEEPCIRCLE_INTERNAL_ERROR, no_index, 0, "internal error: %s", e.what());
   } catch (...) {
-    return fail(error, SWEEPCIRCLE_INTERNAL_ERROR, no_index, 0, "internal error: unknown exception");
+    return fail(error, SWEEPCIRCLE_INTERNAL_ERROR, no_index, 0,
+                "internal error: unknown exception");
   }
 }
 
@@ -245,8 +247,8 @@ int sweepcircle_verify(const double* xy, size_t n, const uint32_t* triangles, si
                 "triangles is NULL but num_triangles = %zu", num_triangles);
   }
   if (num_triangles > std::numeric_limits<std::size_t>::max() / (3 * sizeof(std::uint32_t))) {
-    return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0, "num_triangles = %zu is too large",
-                num_triangles);
+    return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0,
+                "num_triangles = %zu is too large", num_triangles);
   }
   // The verifier's predicates are exact for finite input only.
   if (const std::size_t i = first_non_finite(xy, n); i != no_index) return non_finite(error, xy, i);

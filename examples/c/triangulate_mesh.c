@@ -6,16 +6,17 @@
 #include <sweepcircle/sweepcircle.h>
 
 int main(void) {
-  const double xy[] = {0, 0,  1, 0,  2, 0,  0, 1,  1, 1,  2, 1,  0, 2,  1, 2,  2, 2,
-                       0.5, 0.5,  1.5, 1.25,
-                       1, 1}; /* repeats point 4 */
+  /* x, y of each point: a 3 x 3 grid, two inner points, and point 4 again (a duplicate). */
+  const double xy[] = {0, 0, 1, 0, 2, 0, 0, 1, 1, 1, 2, 1, 0, 2, 1, 2, 2, 2,
+                       0.5, 0.5, 1.5, 1.25, 1, 1};
   const size_t n = sizeof xy / sizeof xy[0] / 2;
   sweepcircle_triangulation t;
   sweepcircle_error err;
   size_t i;
   int status = sweepcircle_triangulate(xy, n, NULL, &t, &err);
   if (status != SWEEPCIRCLE_OK) {
-    fprintf(stderr, "triangulate failed (%s): %s\n", sweepcircle_status_string(status), err.message);
+    fprintf(stderr, "triangulate failed (%s): %s\n", sweepcircle_status_string(status),
+            err.message);
     return 1;
   }
   printf("%zu points, %zu triangles, %zu hull vertices\n", n, t.num_triangles, t.num_hull);

@@ -8,12 +8,13 @@
 
 int main() {
   const std::vector<sweepcircle::Point2> points = {
-      {0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 1}, {0, 2}, {1, 2}, {2, 2},
-      {0.5, 0.5}, {1.5, 1.25}, {1, 1}};  // the last point repeats point 4
+      {0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 1}, {0, 2}, {1, 2}, {2, 2},  // the grid
+      {0.5, 0.5}, {1.5, 1.25},                                                 // inner points
+      {1, 1}};                                                                 // point 4 again
   try {
     const sweepcircle::Triangulation t = sweepcircle::triangulate(points.data(), points.size());
-    std::printf("%zu points, %zu triangles, %zu hull vertices\n", points.size(),
-                t.triangle_count(), t.hull.size());
+    std::printf("%zu points, %zu triangles, %zu hull vertices\n", points.size(), t.triangle_count(),
+                t.hull.size());
     for (std::size_t i = 0; i < t.triangle_count(); ++i) {
       std::printf("triangle %zu: %u %u %u\n", i, t.triangles[3 * i], t.triangles[3 * i + 1],
                   t.triangles[3 * i + 2]);

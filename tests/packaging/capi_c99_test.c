@@ -7,12 +7,12 @@
 #include <sweepcircle/sweepcircle.h>
 
 static int failures = 0;
-#define CHECK(cond)                                                  \
-  do {                                                               \
-    if (!(cond)) {                                                   \
+#define CHECK(cond)                                                            \
+  do {                                                                         \
+    if (!(cond)) {                                                             \
       fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                    \
-    }                                                                \
+      ++failures;                                                              \
+    }                                                                          \
   } while (0)
 
 int main(void) {
@@ -25,7 +25,8 @@ int main(void) {
   CHECK(err.status == SWEEPCIRCLE_OK && err.message[0] == '\0');
   CHECK(t.num_points == 5 && t.num_triangles == 4 && t.num_hull == 4);
   CHECK(sweepcircle_verify_triangulation(square, 5, &t, &err) == SWEEPCIRCLE_OK);
-  CHECK(sweepcircle_verify(square, 5, t.triangles, t.num_triangles, t.halfedges, NULL) == SWEEPCIRCLE_OK);
+  CHECK(sweepcircle_verify(square, 5, t.triangles, t.num_triangles, t.halfedges, NULL) ==
+        SWEEPCIRCLE_OK);
   sweepcircle_triangulation_free(&t);
   CHECK(t.triangles == NULL && t.num_triangles == 0);
   sweepcircle_triangulation_free(&t); /* idempotent */

@@ -118,12 +118,15 @@ TEST(CApi, VerifierReportsNonFiniteInputToo) {
 TEST(CApi, EmptyInputGivesAnEmptyTriangulation) {
   CTriangulation c;
   sweepcircle_error err;
-  ASSERT_EQ(sweepcircle_triangulate(nullptr, 0, nullptr, &c.t, &err), SWEEPCIRCLE_OK) << err.message;
+  ASSERT_EQ(sweepcircle_triangulate(nullptr, 0, nullptr, &c.t, &err), SWEEPCIRCLE_OK)
+      << err.message;
   expect_empty(c.t, false);
   EXPECT_EQ(err.status, SWEEPCIRCLE_OK);
   EXPECT_STREQ(err.message, "");
-  EXPECT_EQ(sweepcircle_verify_triangulation(nullptr, 0, &c.t, &err), SWEEPCIRCLE_OK) << err.message;
-  EXPECT_EQ(sweepcircle_verify(nullptr, 0, nullptr, 0, nullptr, &err), SWEEPCIRCLE_OK) << err.message;
+  EXPECT_EQ(sweepcircle_verify_triangulation(nullptr, 0, &c.t, &err), SWEEPCIRCLE_OK)
+      << err.message;
+  EXPECT_EQ(sweepcircle_verify(nullptr, 0, nullptr, 0, nullptr, &err), SWEEPCIRCLE_OK)
+      << err.message;
 }
 
 TEST(CApi, OneAndTwoPointsGiveNoTriangles) {
@@ -239,7 +242,8 @@ TEST(CApi, InvalidArgumentsAreRefused) {
   EXPECT_EQ(sweepcircle_triangulate(nullptr, 3, nullptr, &t, &err), SWEEPCIRCLE_INVALID_ARGUMENT);
   expect_empty(t);
   // NULL error is allowed everywhere.
-  EXPECT_EQ(sweepcircle_triangulate(nullptr, 3, nullptr, &t, nullptr), SWEEPCIRCLE_INVALID_ARGUMENT);
+  EXPECT_EQ(sweepcircle_triangulate(nullptr, 3, nullptr, &t, nullptr),
+            SWEEPCIRCLE_INVALID_ARGUMENT);
 
   sweepcircle_options options;
   sweepcircle_options_default(&options);
@@ -249,12 +253,14 @@ TEST(CApi, InvalidArgumentsAreRefused) {
   for (double k : {-1.0, nan, inf}) {
     sweepcircle_options_default(&options);
     options.hash_k = k;
-    EXPECT_EQ(sweepcircle_triangulate(xy, 3, &options, &t, &err), SWEEPCIRCLE_INVALID_ARGUMENT) << k;
+    EXPECT_EQ(sweepcircle_triangulate(xy, 3, &options, &t, &err), SWEEPCIRCLE_INVALID_ARGUMENT)
+        << k;
   }
   expect_empty(t);
 
   EXPECT_EQ(sweepcircle_verify(xy, 3, nullptr, 1, nullptr, &err), SWEEPCIRCLE_INVALID_ARGUMENT);
-  EXPECT_EQ(sweepcircle_verify(nullptr, 3, nullptr, 0, nullptr, &err), SWEEPCIRCLE_INVALID_ARGUMENT);
+  EXPECT_EQ(sweepcircle_verify(nullptr, 3, nullptr, 0, nullptr, &err),
+            SWEEPCIRCLE_INVALID_ARGUMENT);
   EXPECT_EQ(sweepcircle_verify_triangulation(xy, 3, nullptr, &err), SWEEPCIRCLE_INVALID_ARGUMENT);
   CTriangulation c;
   ASSERT_EQ(sweepcircle_triangulate(xy, 3, nullptr, &c.t, &err), SWEEPCIRCLE_OK);
@@ -281,8 +287,8 @@ TEST(CApi, VerifierRejectsANonDelaunayTriangulation) {
   // point 3 inside the circle through 0, 1, 2 and the diagonal 0-2 becomes illegal.
   const double xy[] = {0, 0, 2, 0, 2, 1, 0.2, 0.9};
   const std::uint32_t triangles[] = {0, 1, 2, 0, 2, 3};
-  const std::uint32_t halfedges[] = {SWEEPCIRCLE_NONE, SWEEPCIRCLE_NONE, 3, 2, SWEEPCIRCLE_NONE,
-                                     SWEEPCIRCLE_NONE};
+  const std::uint32_t halfedges[] = {SWEEPCIRCLE_NONE, SWEEPCIRCLE_NONE, 3, 2,
+                                     SWEEPCIRCLE_NONE, SWEEPCIRCLE_NONE};
   sweepcircle_error err;
   EXPECT_EQ(sweepcircle_verify(xy, 4, triangles, 2, halfedges, &err), SWEEPCIRCLE_NOT_DELAUNAY);
   EXPECT_EQ(err.status, SWEEPCIRCLE_NOT_DELAUNAY);
@@ -356,11 +362,13 @@ RC_GTEST_PROP(CApiProperty, AgreesWithCppAndVerifies, ()) {
   const auto coords = *rc::gen::container<std::vector<int>>(
       *rc::gen::inRange<std::size_t>(0, 120) * 2, rc::gen::inRange(-6, 7));
   std::vector<Point2> points;
-  for (std::size_t i = 0; i + 1 < coords.size(); i += 2) points.push_back({double(coords[i]), double(coords[i + 1])});
+  for (std::size_t i = 0; i + 1 < coords.size(); i += 2)
+    points.push_back({double(coords[i]), double(coords[i + 1])});
   const std::vector<double> xy = flat(points);
   CTriangulation c;
   sweepcircle_error err;
-  RC_ASSERT(sweepcircle_triangulate(xy.data(), points.size(), nullptr, &c.t, &err) == SWEEPCIRCLE_OK);
+  RC_ASSERT(sweepcircle_triangulate(xy.data(), points.size(), nullptr, &c.t, &err) ==
+            SWEEPCIRCLE_OK);
   const sweepcircle::Triangulation cpp = sweepcircle::triangulate(points.data(), points.size());
   RC_ASSERT(c.triangles() == cpp.triangles);
   RC_ASSERT(c.halfedges() == cpp.halfedges);
