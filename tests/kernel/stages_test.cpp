@@ -153,6 +153,10 @@ TEST(StageCoverage, EveryStageOfEveryPredicateIsReached) {
   run(k, scaled(collinear, 0x1p-1070));
   run(k, scaled(degenerate, 0x1p1000));
   run(k, scaled(collinear, 0x1p1000));
+  // ... and mixing subnormal with huge full-mantissa values, so that not even the integer stage
+  // (which takes integers and close exponents of any size) applies.
+  const double t = 0x1p-1074 * 0xfffffffffffff, h = (1 + 0x1p-52) * 0x1p1000;
+  run(k, {{{t, t, t}, {h, h, h}, {-h, -h, -h}, {t, -h, h}, {h, t, -h}}});
   ASSERT_FALSE(HasFatalFailure());
 
   const auto& n = k.counts();
@@ -268,12 +272,19 @@ TEST(ExactPaths, IntegerAndExpansionStagesAgreeWithOracleOnTheirOwn) {
 TEST(ExactPaths, IntegerStageWindowEdges) {
   namespace d = sc::detail;
   sc::Sign s;
-  const double top = std::nextafter(1024.0, 0.0);  // exponent 9 above 1.0: spread 9
-  EXPECT_TRUE(d::orient2d_integer({1.0, top}, {top, 1.0}, {-top, 0.0}, s));
-  EXPECT_EQ(s, Oracle::orient2d({1.0, top}, {top, 1.0}, {-top, 0.0}));
-  EXPECT_FALSE(d::orient2d_integer({1.0, 1024.0}, {1.0, 1.0}, {0.0, 0.0}, s));  // spread 10
-  EXPECT_FALSE(d::incircle_integer({1.0, top}, {top, 1.0}, {-top, 0.0}, {0.0, 1.0}, s));  // > 8
-  EXPECT_FALSE(d::orient2d_integer({std::numeric_limits<double>::denorm_min(), 0.0}, {1, 1}, {2, 2}, s));
+  // 1 + 2^-52 is a multiple of 2^-52; 1023.5 < 2^10: the integers need 62 bits.
+  const double one = 1.0 + 0x1p-52, top = 1023.5, over = 1024.5;
+  EXPECT_TRUE(d::orient2d_integer({one, top}, {top, one}, {-top, 0.0}, s));
+  EXPECT_EQ(s, Oracle::orient2d({one, top}, {top, one}, {-top, 0.0}));
+  EXPECT_FALSE(d::orient2d_integer({one, over}, {1.0, 1.0}, {0.0, 0.0}, s));  // 63 bits
+  EXPECT_FALSE(d::incircle_integer({one, top}, {top, one}, {-top, 0.0}, {0.0, 1.0}, s));  // > 61
+  // Integers pass whatever their spread of exponents; so do subnormals of close exponents.
+  EXPECT_TRUE(d::orient2d_integer({1.0, 0x1p60}, {3.0, 5.0}, {-0x1p61, 7.0}, s));
+  EXPECT_EQ(s, Oracle::orient2d({1.0, 0x1p60}, {3.0, 5.0}, {-0x1p61, 7.0}));
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  EXPECT_TRUE(d::incircle_integer({tiny, 0}, {0, tiny}, {-tiny, 0}, {0, 3 * tiny}, s));
+  EXPECT_EQ(s, Oracle::incircle({tiny, 0}, {0, tiny}, {-tiny, 0}, {0, 3 * tiny}));
+  EXPECT_FALSE(d::orient2d_integer({std::numeric_limits<double>::denorm_min(), 0.0}, {1 + 0x1p-52, 1}, {2, 2}, s));
   EXPECT_TRUE(d::orient2d_integer({0.0, -0.0}, {0.0, 0.0}, {-0.0, 0.0}, s));
   EXPECT_EQ(s, sc::Sign::zero);
   // Near DBL_MAX the integers are exact where doubles overflow.

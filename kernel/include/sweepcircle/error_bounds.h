@@ -66,8 +66,13 @@ inline constexpr double insphere_b = (5.0 + 72.0 * epsilon) * epsilon;
 /// half the smallest subnormal, 2^-1075 (sums and differences stay exact when they are
 /// subnormal). A predicate evaluates at most a few dozen products, and an underflowed product
 /// is multiplied by at most one further factor bounded by the "scale" sums below, so
-/// 2^-1060 (2^15 times the per-product error) bounds all such errors with room to spare.
-inline constexpr double underflow_unit = 0x1p-1060;
+/// 2^-1060 (2^15 times the per-product error) would bound all such errors with room to spare;
+/// we use the larger 2^-1000 because it is a normal number: 2^-1060 is subnormal, and every
+/// stage-A call would pay for arithmetic on a subnormal operand (a microcode assist of ~100
+/// cycles on x86-64, measured: incircle 50 ns instead of 3). A larger allowance is still a valid
+/// bound; it only sends calls whose determinant is below ~2^-1000 to the exact stages.
+inline constexpr double underflow_unit = 0x1p-1000;
+static_assert(underflow_unit >= std::numeric_limits<double>::min(), "must not be subnormal");
 
 }  // namespace error_bounds
 }  // namespace sweepcircle

@@ -77,11 +77,14 @@ bool safe_exponent_range(std::initializer_list<double> values) noexcept {
   // Biased field bounds; zero (field 0) is fine, so test v != 0 separately.
   constexpr int lo = exponent_window<Degree>::lo + 1023;
   constexpr int hi = exponent_window<Degree>::hi + 1023;
+  // Branch-free (insphere runs it on every call): unsigned (e - lo) <= hi - lo tests both ends.
+  unsigned bad = 0;
   for (double v : values) {
-    const int e = exponent_field(v);
-    if (v != 0 && (e < lo || e > hi)) return false;
+    const unsigned e = static_cast<unsigned>(exponent_field(v));
+    bad |= static_cast<unsigned>(e - lo > static_cast<unsigned>(hi - lo)) &
+           static_cast<unsigned>(v != 0);
   }
-  return true;
+  return bad == 0;
 }
 
 inline void report(AdaptiveStage* stage, AdaptiveStage s) noexcept {

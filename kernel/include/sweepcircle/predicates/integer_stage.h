@@ -11,9 +11,8 @@
 //   compare_distance  b = 62: squares < 2^126, sums of two < 2^127 (unsigned __int128), compared
 //   incircle          b = 61: differences < 2^62, lifts and minors < 2^125 (__int128),
 //                     lift * |minor| < 2^250, sums of three < 2^252 (256-bit magnitudes)
-// A double with biased exponent field f is M 2^(f - 1075) with 2^52 <= M < 2^53, so
-// |X| < 2^(53 + f - fmin): the stage applies when fmax - fmin <= b - 53. Subnormal coordinates
-// (field 0) are left to the other stages.
+// See to_common_grid for when the stage applies (close exponents, or short mantissas such as
+// integers of any spread below 2^b).
 #pragma once
 
 #include <cstdint>
@@ -27,35 +26,50 @@ namespace detail {
 __extension__ typedef __int128 int128_t;
 __extension__ typedef unsigned __int128 uint128_t;
 
-/// X[i] = v[i] / 2^E exactly, E the grid of the smallest nonzero |v[i]|, when every nonzero value
-/// is normal and |X[i]| < 2^Bits; false otherwise (X unspecified).
+/// X[i] = v[i] / 2^E exactly, 2^E the largest power of two dividing every v[i], when every
+/// |X[i]| < 2^Bits; false otherwise (X unspecified). A double is M 2^e0 with an integer M
+/// (M < 2^53; e0 = field - 1075, or -1074 for subnormals): it is below 2^(e0 + 53) and a
+/// multiple of 2^(e0 + ctz(M)). So E = min(e0 + ctz M) and the test is max(e0 + 53) - E <= Bits.
+/// Integers and short mantissas (the classroom grid, integer input) pass whatever their spread.
 template <int Bits, int N>
 bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
   static_assert(Bits >= 53 && Bits <= 62, "a 53-bit mantissa shifted into an int64");
-  std::uint64_t bits[N];
-  int lo = 2047, hi = -1;  // hi stays -1 when every value is zero
+  std::uint64_t mant[N];
+  int low[N], sign[N];
+  int lo = 1 << 20, hi = -(1 << 20);
+  bool any = false;
   for (int i = 0; i < N; ++i) {
-    std::memcpy(&bits[i], &v[i], sizeof bits[i]);
-    const int f = static_cast<int>((bits[i] >> 52) & 0x7ff);
-    if ((bits[i] << 1) == 0) continue;  // +-0
-    lo = f < lo ? f : lo;
-    hi = f > hi ? f : hi;
+    std::uint64_t bits;
+    std::memcpy(&bits, &v[i], sizeof bits);
+    const int f = static_cast<int>((bits >> 52) & 0x7ff);
+    std::uint64_t m = bits & 0x000fffffffffffffULL;
+    sign[i] = static_cast<int>(bits >> 63);
+    if (f == 0 && m == 0) {  // +-0
+      mant[i] = 0;
+      low[i] = 0;
+      continue;
+    }
+    any = true;
+    const int e0 = f == 0 ? -1074 : f - 1075;
+    if (f != 0) m |= 0x0010000000000000ULL;
+    const int tz = __builtin_ctzll(m);
+    mant[i] = m >> tz;
+    low[i] = e0 + tz;
+    lo = low[i] < lo ? low[i] : lo;
+    hi = e0 + 53 > hi ? e0 + 53 : hi;
   }
-  if (hi < 0) {  // all zero
+  if (!any) {
     for (auto& x : X) x = 0;
     return true;
   }
-  if (lo == 0 || hi - lo > Bits - 53) return false;
+  if (hi - lo > Bits) return false;
   for (int i = 0; i < N; ++i) {
-    if ((bits[i] << 1) == 0) {
+    if (mant[i] == 0) {
       X[i] = 0;
       continue;
     }
-    const int f = static_cast<int>((bits[i] >> 52) & 0x7ff);
-    const std::int64_t m =
-        static_cast<std::int64_t>((bits[i] & 0x000fffffffffffffULL) | 0x0010000000000000ULL)
-        << (f - lo);
-    X[i] = (bits[i] >> 63) ? -m : m;
+    const std::int64_t m = static_cast<std::int64_t>(mant[i] << (low[i] - lo));
+    X[i] = sign[i] ? -m : m;
   }
   return true;
 }
