@@ -423,7 +423,11 @@ int run_generate(const Args& args) {
   progress.done();
   std::string comment = "sweepcircle generate --dist " + dist + " -n " + std::to_string(n) +
                         " --seed " + std::to_string(seed);
-  if (have_tilt) comment += " --tilt " + std::to_string(tilt);
+  if (have_tilt) {
+    io::Sink t;
+    t.put_double(tilt);
+    comment += " --tilt " + t.str();
+  }
   progress.start("writing");
   io::write_points(out.sink(), points.data(), points.size(), format, static_cast<int>(first_index), comment);
   out.commit();
@@ -466,7 +470,8 @@ int run_verify(const Args& args) {
   std::printf("INVALID: %zu violation%s in %s + %s", total, total == 1 ? "" : "s",
               io::display_name(files[0]).c_str(), io::display_name(files[1]).c_str());
   if (points.first_index != 0 || elements.first_index != 0)
-    std::printf(" (indices below are 0-based; the files number from %d)", points.first_index);
+    std::printf(" (indices below are 0-based: point i is vertex i+%d of POINTS, triangle t is element t+%d of TRIANGLES)",
+                points.first_index, elements.first_index);
   std::printf("\n%s", r.summary().c_str());
   return exit_invalid;
 }
