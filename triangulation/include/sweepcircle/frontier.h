@@ -20,21 +20,24 @@ namespace sweepcircle {
 namespace detail {
 
 struct Frontier {
-  std::vector<std::uint32_t> next, prev, edge;
+  // No `next` array: the next vertex is where the frontier half-edge ends (4 bytes per point
+  // saved, see next()). edge[v] == none when v is not on the frontier.
+  std::vector<std::uint32_t> prev, edge;
   std::vector<std::uint32_t> table;
-  std::uint32_t size = 0;   // vertices on the frontier
+  const std::vector<std::uint32_t>* tri = nullptr;  // the mesh's vertex array
+  std::uint32_t size = 0;      // vertices on the frontier
   std::uint32_t start = none;  // some vertex on the frontier
 
-  void init(std::uint32_t vertices, std::size_t hash_size) {
-    reserve_huge(next, vertices);
+  void init(std::uint32_t vertices, std::size_t hash_size, const std::vector<std::uint32_t>& mesh_tri) {
     reserve_huge(prev, vertices);
     reserve_huge(edge, vertices);
-    next.assign(vertices, none);
     prev.assign(vertices, none);
     edge.assign(vertices, none);
     table.assign(hash_size, none);
+    tri = &mesh_tri;
   }
-  bool contains(std::uint32_t v) const noexcept { return next[v] != none; }
+  bool contains(std::uint32_t v) const noexcept { return edge[v] != none; }
+  std::uint32_t next(std::uint32_t v) const noexcept { return (*tri)[next_halfedge(edge[v])]; }
 
   std::uint32_t bucket(double pseudo_angle) const noexcept {
     const auto h = static_cast<std::uint32_t>(table.size());
@@ -42,19 +45,17 @@ struct Frontier {
     return b < h ? b : h - 1;
   }
 
-  /// Puts v between a and b (a -> v -> b).
+  /// Puts v between a and b (a -> v -> b); the caller then sets edge[a] and edge[v].
   void insert_between(std::uint32_t a, std::uint32_t v, std::uint32_t b) noexcept {
-    next[a] = v;
     prev[v] = a;
-    next[v] = b;
     prev[b] = v;
     ++size;
   }
+  /// Takes v off the frontier; the caller then sets edge[prev] to the new edge prev -> next.
   void remove(std::uint32_t v) noexcept {
-    const std::uint32_t a = prev[v], b = next[v];
-    next[a] = b;
+    const std::uint32_t a = prev[v], b = next(v);
     prev[b] = a;
-    next[v] = none;
+    edge[v] = none;
     prev[v] = none;
     if (start == v) start = b;
     --size;

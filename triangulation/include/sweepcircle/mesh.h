@@ -69,7 +69,11 @@ struct Mesh {
       T1 = (P, Q, C) becomes (D, Q, C): a = D->Q, a1 = Q->C, a2 = C->D
       T2 = (Q, P, D) becomes (C, P, D): b = C->P, b1 = P->D, b2 = D->C
   */
-  template <class ShouldFlip, class Spend, class BoundaryMoved>
+  ///
+  /// With Apex, every half-edge on the stack is opposite one new vertex C (Lawson's point
+  /// insertion): after a flip only the two edges opposite C are suspect (a and b1), as the edges
+  /// at the new vertex are locally Delaunay by Lawson's insertion lemma.
+  template <bool Apex, class ShouldFlip, class Spend, class BoundaryMoved>
   void legalize(std::vector<std::uint32_t>& stack, ShouldFlip&& should_flip, Spend&& spend,
                 BoundaryMoved&& boundary_moved) {
     while (!stack.empty()) {
@@ -91,9 +95,11 @@ struct Mesh {
       if (hb2 == none) boundary_moved(d, a);
       if (ha2 == none) boundary_moved(c, b);
       stack.push_back(a);
-      stack.push_back(a1);
-      stack.push_back(b);
       stack.push_back(b1);
+      if (!Apex) {
+        stack.push_back(a1);
+        stack.push_back(b);
+      }
     }
   }
 };

@@ -147,8 +147,10 @@ class SweepCircle {
     return true;
   }
 
+  /// Legalizes the stacked edges; Apex: each is opposite the site being inserted (mesh.h).
+  template <bool Apex = false>
   void legalize() {
-    mesh_.legalize(
+    mesh_.template legalize<Apex>(
         stack_, [this](std::uint32_t p, std::uint32_t q, std::uint32_t c, std::uint32_t d) { return should_flip(p, q, c, d); },
         [this](std::uint64_t k) { budget_.spend(k); },
         [this](std::uint32_t v, std::uint32_t e) { frontier_.edge[v] = e; });
@@ -216,15 +218,16 @@ class SweepCircle {
         order[i] = static_cast<std::uint32_t>(i);
       }
       radix_sort(keys, order);
-      reserve_huge(out.vertex_of, n_);
-      out.vertex_of.resize(n_);
-      merge_duplicates(input_, keys, order, out.vertex_of);
+      merge_duplicates(input_, keys, order, duplicates_);
     }
     m_ = static_cast<std::uint32_t>(order.size());
 
     // Sweep order: the seeds first (counter-clockwise), then the rest by distance; the points
     // are copied in this order for locality.
-    const std::uint32_t seed[3] = {out.vertex_of[s0], out.vertex_of[s1], out.vertex_of[s2]};
+    std::uint32_t seed[3] = {s0, s1, s2};
+    for (const auto& d : duplicates_)
+      for (std::uint32_t& s : seed)
+        if (d.first == s) s = d.second;
     reserve_huge(pts_, m_);
     reserve_huge(orig_, m_);
     for (std::uint32_t s : seed) {
@@ -243,9 +246,8 @@ class SweepCircle {
     reserve_huge(mesh_.half, 6 * std::size_t{m_});
     const double k = options_.hash_k > 0 ? options_.hash_k : std::cbrt(static_cast<double>(m_));
     const double h = 1 + std::floor(static_cast<double>(m_) / std::max(1.0, k));
-    frontier_.init(m_, static_cast<std::size_t>(std::min(h, static_cast<double>(m_) + 1)));
+    frontier_.init(m_, static_cast<std::size_t>(std::min(h, static_cast<double>(m_) + 1)), mesh_.tri);
     mesh_.add_triangle(0, 1, 2, none, none, none);
-    frontier_.next[0] = 1, frontier_.next[1] = 2, frontier_.next[2] = 0;
     frontier_.prev[0] = 2, frontier_.prev[1] = 0, frontier_.prev[2] = 1;
     frontier_.edge[0] = 0, frontier_.edge[1] = 1, frontier_.edge[2] = 2;
     frontier_.size = 3;
@@ -384,7 +386,7 @@ class SweepCircle {
       sl = around_pole(l, p);
       for (std::uint32_t i = 0; i < limit; ++i) {
         stats_.count(&Stats::list_searches);
-        r = frontier_.next[l];
+        r = frontier_.next(l);
         sr = around_pole(r, p);
         if (sl != Sign::negative && sr == Sign::negative) {
           found = true;
@@ -413,7 +415,7 @@ class SweepCircle {
     }
     if (sl == Sign::zero) {
       // The ray O->v passes through the frontier vertex s = l: add (s', v, s) and (s, v, s'').
-      const std::uint32_t s = l, sp = frontier_.prev[s], sn = frontier_.next[s];
+      const std::uint32_t s = l, sp = frontier_.prev[s], sn = frontier_.next(s);
       if (orient(s, sn, v) != Sign::negative || orient(sp, s, v) != Sign::negative) return false;
       const std::uint32_t e1 = mesh_.add_triangle(s, v, sn, none, none, frontier_.edge[s]);
       const std::uint32_t e0 = mesh_.add_triangle(sp, v, s, none, e1, frontier_.edge[sp]);
@@ -425,6 +427,7 @@ class SweepCircle {
       stack_.push_back(e0 + 2);
       stack_.push_back(e1);  // s -> v, between the two new triangles: not Delaunay in general
       stats_.count(&Stats::legalized_triangles, 2);
+      legalize();
     } else {
       if (orient(l, r, v) != Sign::negative) return false;  // inside or on the frontier
       const std::uint32_t e = mesh_.add_triangle(l, v, r, none, none, frontier_.edge[l]);
@@ -433,8 +436,8 @@ class SweepCircle {
       frontier_.edge[v] = e + 1;
       stack_.push_back(e + 2);
       stats_.count(&Stats::legalized_triangles);
+      legalize<true>();
     }
-    legalize();
     hash_insert(v);
     walk_right(v);
     walk_left(v);
@@ -470,7 +473,7 @@ class SweepCircle {
   /// pi/2 (Figure 6), adding each such valid ear.
   void walk_right(std::uint32_t v) {
     for (;;) {
-      const std::uint32_t b = frontier_.next[v], c = frontier_.next[b];
+      const std::uint32_t b = frontier_.next(v), c = frontier_.next(b);
       if (!acute(v, b, c) || !ear_valid(v, b, c)) return;
       add_ear(v, b, c);
       stats_.count(&Stats::walk_triangles);
@@ -503,65 +506,93 @@ class SweepCircle {
     return dr > factor * r2 * std::atan2(cross, dot);
   }
 
-  /// Basin removal (Figure 7): from v past its neighbour, down to the bottom (the local minimum
-  /// of the radius) and up the far rim to its top a; then every reflex ear between v and a is
-  /// added, bottom first -- the monotone-polygon triangulation of the basin as a sequence of
-  /// valid ears (a Graham scan).
+  /// Basin removal (Figure 7): from v past its neighbour w down to the bottom (the local
+  /// minimum of the radius) and up the far rim to its top; then the basin is filled bottom-up,
+  /// as the paper's monotone-polygon triangulation does: the ear at the lowest vertex, then at
+  /// the lower of its two neighbours, and so on, while the ear is valid (exact) -- each step a
+  /// valid ear, so the frontier stays strictly star-shaped.
   void basin_right(std::uint32_t v) {
     if (frontier_.size < 5) return;
-    const std::uint32_t w = frontier_.next[frontier_.next[v]];
+    const std::uint32_t w = frontier_.next(frontier_.next(v));
     if (!basin_test(v, w)) return;
     std::uint32_t b = w;
-    while (frontier_.next[b] != v && radius_of(frontier_.next[b]) < radius_of(b)) b = frontier_.next[b];
-    std::uint32_t a = b;
-    while (frontier_.next[a] != v && radius_of(frontier_.next[a]) > radius_of(a)) a = frontier_.next[a];
+    double rb = radius_of(b);
+    for (std::uint32_t x = frontier_.next(b); x != v; x = frontier_.next(x)) {
+      const double rx = radius_of(x);
+      if (!(rx < rb)) break;
+      b = x, rb = rx;
+    }
+    std::uint32_t top = b;
+    double rt = rb;
+    for (std::uint32_t x = frontier_.next(top); x != v; x = frontier_.next(x)) {
+      const double rx = radius_of(x);
+      if (!(rx > rt)) break;
+      top = x, rt = rx;
+    }
     stats_.count(&Stats::basins_found);
-    fill(v, a, &Stats::basin_triangles);
+    fill_basin(v, b, top);
   }
   void basin_left(std::uint32_t v) {
     if (frontier_.size < 5) return;
     const std::uint32_t w = frontier_.prev[frontier_.prev[v]];
     if (!basin_test(v, w)) return;
     std::uint32_t b = w;
-    while (frontier_.prev[b] != v && radius_of(frontier_.prev[b]) < radius_of(b)) b = frontier_.prev[b];
-    std::uint32_t a = b;
-    while (frontier_.prev[a] != v && radius_of(frontier_.prev[a]) > radius_of(a)) a = frontier_.prev[a];
+    double rb = radius_of(b);
+    for (std::uint32_t x = frontier_.prev[b]; x != v; x = frontier_.prev[x]) {
+      const double rx = radius_of(x);
+      if (!(rx < rb)) break;
+      b = x, rb = rx;
+    }
+    std::uint32_t top = b;
+    double rt = rb;
+    for (std::uint32_t x = frontier_.prev[top]; x != v; x = frontier_.prev[x]) {
+      const double rx = radius_of(x);
+      if (!(rx > rt)) break;
+      top = x, rt = rx;
+    }
     stats_.count(&Stats::basins_found);
-    fill(a, v, &Stats::basin_triangles);
+    fill_basin(top, b, v);
   }
 
-  /// Adds every valid ear strictly between `from` and `to` (counter-clockwise), re-checking the
-  /// previous vertex after each (a Graham scan); `from` and `to` stay.
-  void fill(std::uint32_t from, std::uint32_t to, std::uint64_t Stats::*counter) {
-    std::uint32_t b = frontier_.next[from];
-    while (b != to && b != from) {
-      const std::uint32_t a = frontier_.prev[b], c = frontier_.next[b];
-      if (ear_valid(a, b, c)) {
-        add_ear(a, b, c);
-        stats_.count(counter);
-        b = a == from ? c : a;
-      } else {
-        b = c;
-      }
+  /// Fills the basin left -> ... -> bottom -> ... -> right (counter-clockwise) bottom-up.
+  void fill_basin(std::uint32_t left, std::uint32_t bottom, std::uint32_t right) {
+    std::uint32_t b = bottom;
+    while (b != left && b != right) {
+      const std::uint32_t a = frontier_.prev[b], c = frontier_.next(b);
+      if (!ear_valid(a, b, c)) return;
+      add_ear(a, b, c);
+      stats_.count(&Stats::basin_triangles);
+      b = a == left ? c : c == right ? a : (radius_of(a) < radius_of(c) ? a : c);
     }
   }
 
   // ---- finalization (Section 3.3) -----------------------------------------------------------
   /// Adds every reflex ear until the frontier is convex: the convex hull, with the points on its
   /// edges kept as vertices (collinear triples are not ears, so no zero-area triangle is made).
+  /// The pockets are filled from their bottoms (nearest the pole first), which makes the
+  /// triangles of a pocket span it like a ladder instead of fanning from one vertex, and so saves
+  /// flips; a vertex is re-examined whenever a neighbour changes, so the loop ends convex.
   void finalize() {
     if (!have_pole_) return;  // the incremental fallback keeps the hull convex throughout
-    std::uint32_t b = frontier_.start, unchanged = 0;
-    while (unchanged < frontier_.size && frontier_.size > 3) {
-      const std::uint32_t a = frontier_.prev[b], c = frontier_.next[b];
-      if (ear_valid(a, b, c)) {
-        add_ear(a, b, c);
-        stats_.count(&Stats::finalization_triangles);
-        b = a;
-        unchanged = 0;
-      } else {
-        b = c;
-        ++unchanged;
+    using Item = std::pair<double, std::uint32_t>;
+    std::vector<Item> heap;
+    heap.reserve(frontier_.size);
+    std::uint32_t v = frontier_.start;
+    for (std::uint32_t i = 0; i < frontier_.size; ++i, v = frontier_.next(v)) heap.emplace_back(radius_of(v), v);
+    const auto later = [](const Item& x, const Item& y) { return x.first > y.first; };
+    std::make_heap(heap.begin(), heap.end(), later);
+    while (!heap.empty() && frontier_.size > 3) {
+      std::pop_heap(heap.begin(), heap.end(), later);
+      const std::uint32_t b = heap.back().second;
+      heap.pop_back();
+      if (!frontier_.contains(b)) continue;
+      const std::uint32_t a = frontier_.prev[b], c = frontier_.next(b);
+      if (!ear_valid(a, b, c)) continue;
+      add_ear(a, b, c);
+      stats_.count(&Stats::finalization_triangles);
+      for (std::uint32_t x : {a, c}) {
+        heap.emplace_back(radius_of(x), x);
+        std::push_heap(heap.begin(), heap.end(), later);
       }
     }
   }
@@ -668,12 +699,12 @@ class SweepCircle {
     std::uint32_t l = mesh_.tri[e], r = mesh_.tri[next_halfedge(e)];
     for (std::uint32_t i = 0; i < frontier_.size && orient(frontier_.prev[l], l, v) == Sign::negative; ++i)
       l = frontier_.prev[l];
-    for (std::uint32_t i = 0; i < frontier_.size && orient(r, frontier_.next[r], v) == Sign::negative; ++i)
-      r = frontier_.next[r];
+    for (std::uint32_t i = 0; i < frontier_.size && orient(r, frontier_.next(r), v) == Sign::negative; ++i)
+      r = frontier_.next(r);
     if (l == r) throw_inconsistent();
     std::uint32_t x = l, shared = none, first = none;
     while (x != r) {
-      const std::uint32_t y = frontier_.next[x];
+      const std::uint32_t y = frontier_.next(x);
       const std::uint32_t t = mesh_.add_triangle(x, v, y, shared, none, frontier_.edge[x]);
       if (first == none) first = t;
       if (shared != none) stack_.push_back(shared);  // the fan edge v -> x
@@ -692,11 +723,16 @@ class SweepCircle {
   // ---- output ----------------------------------------------------------------------------
   void write_output(Triangulation& out) {
     pts_ = std::vector<Point2>();
+    // vertex_of is made last, when the sweep's arrays are freed (a lower memory peak).
+    reserve_huge(out.vertex_of, n_);
+    out.vertex_of.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) out.vertex_of[i] = static_cast<std::uint32_t>(i);
+    for (const auto& d : duplicates_) out.vertex_of[d.first] = d.second;
+    std::uint32_t v = frontier_.start;
+    for (std::uint32_t i = 0; i < frontier_.size; ++i, v = frontier_.next(v)) out.hull.push_back(orig_[v]);
     for (auto& t : mesh_.tri) t = orig_[t];
     out.triangles = std::move(mesh_.tri);
     out.halfedges = std::move(mesh_.half);
-    std::uint32_t v = frontier_.start;
-    for (std::uint32_t i = 0; i < frontier_.size; ++i, v = frontier_.next[v]) out.hull.push_back(orig_[v]);
   }
 
   const Point2* input_;
@@ -714,6 +750,7 @@ class SweepCircle {
   Mesh mesh_;
   Frontier frontier_;
   std::vector<std::uint32_t> stack_, deferred_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> duplicates_;  // (input index, its vertex)
   std::uint32_t last_triangle_ = 0;
 };
 

@@ -139,10 +139,12 @@ inline void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32
 }
 
 /// Merges exact duplicates along the sorted order: idx becomes the distinct points, each named
-/// by the smallest input index with its coordinates, in key order; vertex_of[i] is that index for
-/// every input i. Duplicates have equal keys, so only runs of equal keys are compared.
+/// by the smallest input index with its coordinates, in key order; `duplicates` receives
+/// (i, that index) for every other input i. Duplicates have equal keys, so only runs of equal
+/// keys are compared.
 inline void merge_duplicates(const Point2* points, const std::vector<std::uint64_t>& keys,
-                             std::vector<std::uint32_t>& idx, std::vector<std::uint32_t>& vertex_of) {
+                             std::vector<std::uint32_t>& idx,
+                             std::vector<std::pair<std::uint32_t, std::uint32_t>>& duplicates) {
   const std::size_t n = idx.size();
   std::size_t out = 0;
   std::vector<std::uint32_t> run;
@@ -150,7 +152,6 @@ inline void merge_duplicates(const Point2* points, const std::vector<std::uint64
     std::size_t j = i + 1;
     while (j < n && keys[j] == keys[i]) ++j;
     if (j == i + 1) {
-      vertex_of[idx[i]] = idx[i];
       idx[out++] = idx[i];
     } else {
       // Sort the run by (x, y, index): duplicates become adjacent, the smallest index first.
@@ -163,7 +164,7 @@ inline void merge_duplicates(const Point2* points, const std::vector<std::uint64
       for (std::size_t r = 0; r < run.size();) {
         std::size_t s = r + 1;
         while (s < run.size() && points[run[s]] == points[run[r]]) ++s;
-        for (std::size_t t = r; t < s; ++t) vertex_of[run[t]] = run[r];
+        for (std::size_t t = r + 1; t < s; ++t) duplicates.emplace_back(run[t], run[r]);
         idx[out++] = run[r];
         r = s;
       }
