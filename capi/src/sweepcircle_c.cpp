@@ -163,9 +163,9 @@ int report_verdict(const sweepcircle::VerifyReport& report, sweepcircle_error* e
 
 extern "C" {
 
-const char* sweepcircle_version(void) { return SWEEPCIRCLE_VERSION_STRING; }
+const char* sweepcircle_version(void) noexcept { return SWEEPCIRCLE_VERSION_STRING; }
 
-const char* sweepcircle_status_string(int status) {
+const char* sweepcircle_status_string(int status) noexcept {
   switch (status) {
     case SWEEPCIRCLE_OK: return "ok";
     case SWEEPCIRCLE_INVALID_ARGUMENT: return "invalid argument";
@@ -178,7 +178,7 @@ const char* sweepcircle_status_string(int status) {
   }
 }
 
-void sweepcircle_options_default(sweepcircle_options* options) {
+void sweepcircle_options_default(sweepcircle_options* options) noexcept {
   if (options == nullptr) return;
   const sweepcircle::Options defaults;
   options->hash_k = defaults.hash_k;
@@ -191,7 +191,7 @@ void sweepcircle_options_default(sweepcircle_options* options) {
 }
 
 int sweepcircle_triangulate(const double* xy, size_t n, const sweepcircle_options* options,
-                            sweepcircle_triangulation* out, sweepcircle_error* error) {
+                            sweepcircle_triangulation* out, sweepcircle_error* error) noexcept {
   if (out == nullptr) {
     return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0, "out is NULL");
   }
@@ -233,14 +233,14 @@ int sweepcircle_triangulate(const double* xy, size_t n, const sweepcircle_option
   }
 }
 
-void sweepcircle_triangulation_free(sweepcircle_triangulation* t) {
+void sweepcircle_triangulation_free(sweepcircle_triangulation* t) noexcept {
   if (t == nullptr) return;
   delete static_cast<Triangulation*>(t->internal_);
   clear(t);
 }
 
 int sweepcircle_verify(const double* xy, size_t n, const uint32_t* triangles, size_t num_triangles,
-                       const uint32_t* halfedges, sweepcircle_error* error) {
+                       const uint32_t* halfedges, sweepcircle_error* error) noexcept {
   if (const int status = check_points(xy, n, error)) return status;
   if (num_triangles > 0 && triangles == nullptr) {
     return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0,
@@ -262,7 +262,7 @@ int sweepcircle_verify(const double* xy, size_t n, const uint32_t* triangles, si
 }
 
 int sweepcircle_verify_triangulation(const double* xy, size_t n, const sweepcircle_triangulation* t,
-                                     sweepcircle_error* error) {
+                                     sweepcircle_error* error) noexcept {
   if (t == nullptr) return fail(error, SWEEPCIRCLE_INVALID_ARGUMENT, no_index, 0, "t is NULL");
   if (const int status = check_points(xy, n, error)) return status;
   if (t->num_points != n) {

@@ -345,6 +345,15 @@ TEST(CApi, FreeIsIdempotentAndAcceptsNull) {
   sweepcircle_triangulation_free(nullptr);
 }
 
+// No exception can cross the API: seen from C++ every function is noexcept.
+static_assert(noexcept(sweepcircle_triangulate(nullptr, 0, nullptr, nullptr, nullptr)));
+static_assert(noexcept(sweepcircle_verify(nullptr, 0, nullptr, 0, nullptr, nullptr)));
+static_assert(noexcept(sweepcircle_verify_triangulation(nullptr, 0, nullptr, nullptr)));
+static_assert(noexcept(sweepcircle_triangulation_free(nullptr)));
+static_assert(noexcept(sweepcircle_options_default(nullptr)));
+static_assert(noexcept(sweepcircle_status_string(0)));
+static_assert(noexcept(sweepcircle_version()));
+
 TEST(CApi, StatusStringsAndVersion) {
   std::set<std::string> names;
   for (int s = SWEEPCIRCLE_OK; s <= SWEEPCIRCLE_INTERNAL_ERROR; ++s) {

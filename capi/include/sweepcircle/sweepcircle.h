@@ -35,6 +35,13 @@
 #  define SWEEPCIRCLE_C_API
 #endif
 
+/* Seen from C++ the functions are noexcept: nothing is thrown across this API. */
+#if defined(__cplusplus) && __cplusplus >= 201103L
+#  define SWEEPCIRCLE_C_NOEXCEPT noexcept
+#else
+#  define SWEEPCIRCLE_C_NOEXCEPT
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -96,13 +103,14 @@ typedef struct sweepcircle_triangulation {
 } sweepcircle_triangulation;
 
 /* The library version, "MAJOR.MINOR.PATCH". */
-SWEEPCIRCLE_C_API const char* sweepcircle_version(void);
+SWEEPCIRCLE_C_API const char* sweepcircle_version(void) SWEEPCIRCLE_C_NOEXCEPT;
 
 /* A fixed English name of a status code ("ok", "non-finite input", ...). Never NULL. */
-SWEEPCIRCLE_C_API const char* sweepcircle_status_string(int status);
+SWEEPCIRCLE_C_API const char* sweepcircle_status_string(int status) SWEEPCIRCLE_C_NOEXCEPT;
 
 /* Fills *options with the defaults. */
-SWEEPCIRCLE_C_API void sweepcircle_options_default(sweepcircle_options* options);
+SWEEPCIRCLE_C_API void sweepcircle_options_default(sweepcircle_options* options)
+    SWEEPCIRCLE_C_NOEXCEPT;
 
 /* Delaunay triangulation of n points xy[2i], xy[2i+1] (xy may be NULL when n == 0).
  * options may be NULL. On success returns SWEEPCIRCLE_OK and fills *out; otherwise *out is
@@ -111,25 +119,27 @@ SWEEPCIRCLE_C_API void sweepcircle_options_default(sweepcircle_options* options)
 SWEEPCIRCLE_C_API int sweepcircle_triangulate(const double* xy, size_t n,
                                               const sweepcircle_options* options,
                                               sweepcircle_triangulation* out,
-                                              sweepcircle_error* error);
+                                              sweepcircle_error* error) SWEEPCIRCLE_C_NOEXCEPT;
 
 /* Releases the arrays of *t and empties it (idempotent; t may be NULL). */
-SWEEPCIRCLE_C_API void sweepcircle_triangulation_free(sweepcircle_triangulation* t);
+SWEEPCIRCLE_C_API void sweepcircle_triangulation_free(sweepcircle_triangulation* t)
+    SWEEPCIRCLE_C_NOEXCEPT;
 
 /* The exact verifier on plain arrays: is (triangles, halfedges) the Delaunay triangulation of
- * the n points xy? halfedges may be NULL (then only the triangles are checked). Returns
+ * the n points xy? halfedges may be NULL (then they are derived from the triangles). Returns
  * SWEEPCIRCLE_OK when valid, SWEEPCIRCLE_NOT_DELAUNAY when not (error->message then holds the
  * first violations, error->count their number), or another code when it could not check
  * (bad arguments, non-finite input, out of memory). */
 SWEEPCIRCLE_C_API int sweepcircle_verify(const double* xy, size_t n, const uint32_t* triangles,
                                          size_t num_triangles, const uint32_t* halfedges,
-                                         sweepcircle_error* error);
+                                         sweepcircle_error* error) SWEEPCIRCLE_C_NOEXCEPT;
 
-/* The same for a result of sweepcircle_triangulate() (the C++ verify overload taking a
- * whole Triangulation, so whatever it checks beyond the triangles is checked too). */
+/* The same for a result of sweepcircle_triangulate(), also checking its hull and vertex_of
+ * (the C++ sweepcircle::verify overload taking a whole Triangulation). */
 SWEEPCIRCLE_C_API int sweepcircle_verify_triangulation(const double* xy, size_t n,
                                                        const sweepcircle_triangulation* t,
-                                                       sweepcircle_error* error);
+                                                       sweepcircle_error* error)
+    SWEEPCIRCLE_C_NOEXCEPT;
 
 #ifdef __cplusplus
 }  /* extern "C" */
