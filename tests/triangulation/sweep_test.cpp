@@ -1,6 +1,7 @@
 // Tests of the sweep-circle triangulation (triangulate()): hand-made cases, every point-set
 // family at a few sizes, input-order independence, every kernel, every basin heuristic and
-// several hash sizes. Every result is checked exactly (sweep_check.h).
+// several hash sizes. Every result is checked exactly, by the public verifier and by
+// sweep_check.h (which adds the hull and vertex_of contract).
 #include <cmath>
 #include <limits>
 #include <random>
@@ -35,6 +36,8 @@ Triangulation checked(const std::vector<Point2>& p, const Options& o = {}) {
   Triangulation t = sweepcircle::triangulate<Kernel>(p.data(), p.size(), o);
   const std::string problem = sweep_test::check(p.data(), p.size(), t);
   EXPECT_EQ(problem, "");
+  const sweepcircle::VerifyReport report = sweepcircle::verify(p.data(), p.size(), t);
+  EXPECT_TRUE(report.ok()) << report.summary();
   return t;
 }
 
