@@ -16,6 +16,19 @@ kernel_targets=" orient2d incircle orient3d insphere compare_distance "
 "$here/build.sh" "$build"
 mapfile -t targets < "$build/fuzz/targets.txt"
 
+# The OSS-Fuzz check builds on one core in the background while the fuzzers run on the other.
+echo "=== fuzz/ci: OSS-Fuzz build.sh with OSS-Fuzz's libFuzzer environment (background) ==="
+oss=$(mktemp -d)
+trap '[ -n "${oss_pid:-}" ] && { kill "$oss_pid" 2>/dev/null || true; }; rm -rf "$oss"' EXIT
+mkdir -p "$oss/src" "$oss/out" "$oss/work"
+ln -s "$root" "$oss/src/sweepcircle"
+oss_flags="-O1 -fno-omit-frame-pointer -gline-tables-only -fsanitize=address -fsanitize-address-use-after-scope -fsanitize=fuzzer-no-link"
+env CC=clang CXX=clang++ CFLAGS="$oss_flags" CXXFLAGS="$oss_flags" \
+  LIB_FUZZING_ENGINE=-fsanitize=fuzzer SANITIZER=address FUZZING_ENGINE=libfuzzer \
+  SRC="$oss/src" OUT="$oss/out" WORK="$oss/work" JOBS=1 \
+  bash -eu "$here/oss-fuzz/build.sh" > "$build/ci-oss-fuzz.log" 2>&1 &
+oss_pid=$!
+
 failed=()
 for t in "${targets[@]}"; do
   [ -n "$t" ] || continue
@@ -43,16 +56,8 @@ for t in "${targets[@]}"; do
   echo
 done
 
-echo "=== fuzz/ci: OSS-Fuzz build.sh with OSS-Fuzz's libFuzzer environment ==="
-oss=$(mktemp -d)
-trap 'rm -rf "$oss"' EXIT
-mkdir -p "$oss/src" "$oss/out" "$oss/work"
-ln -s "$root" "$oss/src/sweepcircle"
-oss_flags="-O1 -fno-omit-frame-pointer -gline-tables-only -fsanitize=address -fsanitize-address-use-after-scope -fsanitize=fuzzer-no-link"
-if env CC=clang CXX=clang++ CFLAGS="$oss_flags" CXXFLAGS="$oss_flags" \
-    LIB_FUZZING_ENGINE=-fsanitize=fuzzer SANITIZER=address FUZZING_ENGINE=libfuzzer \
-    SRC="$oss/src" OUT="$oss/out" WORK="$oss/work" JOBS="${JOBS:-2}" \
-    bash -eu "$here/oss-fuzz/build.sh" > "$build/ci-oss-fuzz.log" 2>&1; then
+echo "=== fuzz/ci: OSS-Fuzz build: waiting for it, then running each target on its seed zip ==="
+if wait "$oss_pid"; then
   for t in "${targets[@]}"; do
     [ -n "$t" ] || continue
     if [ ! -x "$oss/out/$t" ] || [ ! -s "$oss/out/${t}_seed_corpus.zip" ]; then
