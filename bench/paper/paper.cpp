@@ -3,7 +3,7 @@
 //
 //   sweepcircle_paper [--quick] [--out DIR] [--sections LIST] [--sizes LIST] [--reps N]
 //                     [--growth-max N] [--exact-max N] [--exact-reps N] [--stats-n N] [--grid-n N]
-//                     [--k-sizes LIST] [--frontier-n N] [--timeout SECONDS]
+//                     [--k-sizes LIST] [--frontier-n N] [--boundary-max N] [--timeout SECONDS]
 //   sweepcircle_paper --child key=value ...      (one measured run; used internally)
 //
 // Every measured run is a fresh child process (this program re-executed with --child), so the
@@ -56,6 +56,9 @@ struct Config {
   std::size_t grid_n = 1000000;
   std::vector<std::size_t> k_sizes = {100000, 500000, 1000000};
   std::size_t frontier_n = std::size_t{1} << 20;
+  /// The boundary sets are far slower per point (see the results); the paper's Table 4 stops at
+  /// 501 027 points, so they are measured up to this size.
+  std::size_t boundary_max = 500000;
   unsigned timeout = 900;
 };
 
@@ -122,6 +125,7 @@ Config parse_config(int argc, char** argv) {
     else if (a[i] == "--grid-n") c.grid_n = parse_count(value());
     else if (a[i] == "--k-sizes") c.k_sizes = parse_counts(value());
     else if (a[i] == "--frontier-n") c.frontier_n = parse_count(value());
+    else if (a[i] == "--boundary-max") c.boundary_max = parse_count(value());
     else if (a[i] == "--timeout") c.timeout = static_cast<unsigned>(parse_count(value()));
     else throw std::invalid_argument("unknown option '" + a[i] + "'");
   }
@@ -437,17 +441,18 @@ class Paper {
           for (std::size_t j = 0; j < algos.size(); ++j) {
             const std::string& algo = algos[(j + static_cast<std::size_t>(rep)) % algos.size()];
             if (algo == "exact" && (n > c_.exact_max || rep >= c_.exact_reps)) continue;
+            if (family == "boundary" && n > c_.boundary_max) continue;
             Spec s = spec(algo, family, n, rep);
             s.verify = rep == 0 && algo != "cgal";
-            s.warm = algo == "adaptive" || algo == "cgal";
             r_.run("table1", rep, s);
           }
     md += "Wall-clock seconds of the triangulate() call (sweepcircle) or of `dt.insert(begin, end)` "
           "(CGAL), each run in a fresh process (cold: memory first touched during the run), "
           "median (min–max) of " + std::to_string(c_.reps) +
           " point sets per row (seeds 1.." + std::to_string(c_.reps) +
-          "); all algorithms run on the same set one after the other, in rotated order. "
-          "\"warm\": a second run in the same process. ExactKernel<>: " +
+          "); all algorithms run on the same set one after the other, in rotated order "
+          "(warm runs: see the growth section). Boundary sets up to n = " +
+          with_commas(c_.boundary_max) + ". ExactKernel<>: " +
           std::to_string(c_.exact_reps) + " run(s), up to n = " + with_commas(c_.exact_max) + ". Peak: whole-process ru_maxrss / n (includes the input "
           "points, 16 B/point). ✗invalid: verify found violations.\n\n";
     std::vector<std::vector<std::string>> rows;
@@ -460,16 +465,14 @@ class Paper {
           const Summary t = summarize(recs);
           const Summary cpu = summarize(recs, "cpu");
           const Summary base_cpu = summarize(select(r_, match("table1", "adaptive", family, n)), "cpu");
-          const Summary warm = summarize(recs, "wall_warm");
           const Summary peak = summarize(recs, "maxrss_kb", 1024.0 / static_cast<double>(n));
           rows.push_back({family == "boundary" ? "boundary (T4)" : family, with_commas(n),
                           algo_label(algo), cell(t), fixed(t.median / static_cast<double>(n) * 1e9, 0),
-                          fmt(cpu.median), warm.runs && !std::isnan(warm.median) ? fmt(warm.median) : "—",
-                          fixed(t.median / base.median, 2), fixed(cpu.median / base_cpu.median, 2),
+                          fmt(cpu.median), fixed(t.median / base.median, 2), fixed(cpu.median / base_cpu.median, 2),
                           fixed(peak.median, 0)});
         }
       }
-    md += table({"set", "n", "algorithm", "wall s", "ns/point", "CPU s", "warm s", "÷ adaptive",
+    md += table({"set", "n", "algorithm", "wall s", "ns/point", "CPU s", "÷ adaptive",
                  "CPU ÷ adaptive", "peak B/point"},
                 rows);
     // The compact view: ratio of each algorithm's median to sweepcircle-adaptive's.
@@ -500,9 +503,9 @@ class Paper {
     const std::vector<double> tilts = {0, 10, 20, 30, 40, 45, 50, 60, 70, 80, 89.5};
     const std::vector<std::string> algos = {"adaptive", "float", "cgal"};
     const std::size_t side = static_cast<std::size_t>(std::ceil(std::sqrt(double(c_.grid_n))));
+    const int reps = std::max(1, std::min(c_.reps, 2));
     begin("Table 2: " + with_commas(c_.grid_n) + " points on " + std::to_string(side) + "×" +
           std::to_string(side) + " grids tilted by k degrees");
-    const int reps = std::max(1, std::min(c_.reps, 3));
     for (double tilt : tilts) {
       for (int rep = 0; rep < reps; ++rep)
         for (std::size_t j = 0; j < algos.size(); ++j) {
@@ -547,7 +550,8 @@ class Paper {
     const int reps = std::max(1, std::min(c_.reps, 3));
     std::vector<std::pair<std::string, std::size_t>> cases;
     for (std::size_t n : c_.sizes) cases.push_back({"uniform", n});
-    for (const std::string f : {"gaussian", "clusters", "boundary"}) cases.push_back({f, c_.sizes.back()});
+    for (const std::string f : {"gaussian", "clusters", "boundary"})
+      cases.push_back({f, f == "boundary" ? std::min(c_.sizes.back(), c_.boundary_max) : c_.sizes.back()});
     for (const auto& [family, n] : cases)
       for (int rep = 0; rep < reps; ++rep) {
         Spec s = spec("adaptive", family, n, rep);
@@ -594,7 +598,7 @@ class Paper {
     const std::size_t n = c_.stats_n;
     begin("Tables 5–8: counts per site at n = " + with_commas(n));
     auto run_case = [&](const Case& c, const std::string& algo, const std::string& basin) {
-      Spec s = spec(algo, c.family, n, 0);
+      Spec s = spec(algo, c.family, c.family == "boundary" ? std::min(n, c_.boundary_max) : n, 0);
       s.tilt = c.tilt;
       s.basin = basin;
       s.stats = true;
@@ -637,7 +641,8 @@ class Paper {
                : std::string("—");
     };
 
-    md += "One run per row (seed 1), default k = ∛n. The paper's figures are for its own 1M "
+    md += "One run per row (seed 1), default k = ∛n; boundary at n = " +
+          with_commas(std::min(n, c_.boundary_max)) + ". The paper's figures are for its own 1M "
           "point sets (Section 4.3); \"first\"/\"second\" heuristic = `BasinHeuristic::angle` / "
           "`BasinHeuristic::ratio`.\n\n";
     md += "**Table 5** — the paper's \"legalized triangles\" equal its flips (Table 5 = Table 7 "
@@ -821,7 +826,7 @@ class Paper {
     begin("Growth and peak memory: uniform points, " + size_name(sizes.front()) + " to " +
           size_name(sizes.back()));
     for (std::size_t n : sizes) {
-      const int reps = n >= 4000000 ? std::max(1, std::min(c_.reps, 3)) : c_.reps;
+      const int reps = n >= 4000000 ? 1 : c_.reps;  // one run each from 4e6: time budget
       for (int rep = 0; rep < reps; ++rep)
         for (std::size_t j = 0; j < algos.size(); ++j) {
           const std::string& algo = algos[(j + static_cast<std::size_t>(rep)) % algos.size()];
@@ -856,7 +861,7 @@ class Paper {
     }
     md += "ns per point, median (min–max) of the wall time of the cold runs (fresh process), the "
           "median CPU time (user + system) of the same runs, and the median wall time of a warm "
-          "second run in the same process; reps: " + std::to_string(c_.reps) + " (at most 3 from 4e6). "
+          "second run in the same process; reps: " + std::to_string(c_.reps) + " (one from 4e6). "
           "Peak: whole-process ru_maxrss / n, and the peak resident set during the call alone "
           "(VmHWM after a reset, input resident: 16 B/point for both). Plots: `growth.svg`, "
           "`memory.svg`.\n\n";
@@ -966,14 +971,20 @@ int driver(int argc, char** argv) {
 
   Runner runner(self, c.out + "/raw.tsv");
   Paper paper(c, runner);
+  const std::string path = c.out + "/paper.md";
+  // Written after every section too, so an interrupted run keeps what it measured.
+  auto partial = [&] { std::ofstream(path) << md << paper.md << "\n(run in progress)\n"; };
+  using Section = void (Paper::*)();
+  const std::pair<const char*, Section> sections[] = {
+      {"table1", &Paper::table1}, {"table2", &Paper::table2},     {"table3", &Paper::table3},
+      {"counts", &Paper::counts}, {"ksweep", &Paper::ksweep},     {"frontier", &Paper::frontier},
+      {"growth", &Paper::growth}};
   try {
-    if (c.sections.count("table1")) paper.table1();
-    if (c.sections.count("table2")) paper.table2();
-    if (c.sections.count("table3")) paper.table3();
-    if (c.sections.count("counts")) paper.counts();
-    if (c.sections.count("ksweep")) paper.ksweep();
-    if (c.sections.count("frontier")) paper.frontier();
-    if (c.sections.count("growth")) paper.growth();
+    for (const auto& [name, run] : sections)
+      if (c.sections.count(name)) {
+        (paper.*run)();
+        partial();
+      }
   } catch (const std::exception& e) {
     runner.problems.push_back(std::string("driver: ") + e.what());
   }
@@ -984,7 +995,6 @@ int driver(int argc, char** argv) {
   for (const std::string& p : runner.problems) md += "- " + p + "\n";
   md += "\nFinished " + utc_now() + ", load average " + load_average() + ".\n";
 
-  const std::string path = c.out + "/paper.md";
   std::ofstream f(path);
   f << md;
   std::cout << md;
