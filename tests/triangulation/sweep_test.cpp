@@ -162,6 +162,20 @@ TEST(SweepHand, OneOffLinePointAmongManyCollinear) {
   EXPECT_EQ(t.triangle_count(), 199u);
 }
 
+TEST(SweepHand, SliverFirstTriangleWithNoDoubleInsideFallsBackToIncrementalInsertion) {
+  // The only non-collinear triple has the smallest subnormal as its height: no double lies
+  // strictly inside it, so there is no pole; every other site is inserted incrementally.
+  std::vector<Point2> p;
+  for (int i = 0; i <= 50; ++i) p.push_back({double(i), 0});
+  p.push_back({100, 4.9406564584124654e-324});
+  for (int i = 0; i < 20; ++i) p.push_back({i * 7 + 0.5, 0});
+  Options o;
+  o.collect_stats = true;
+  const Triangulation t = checked(p, o);
+  EXPECT_EQ(t.stats.deferred_sites, p.size() - 3);
+  EXPECT_EQ(t.hull.size(), p.size());
+}
+
 // ---- families ---------------------------------------------------------------------------
 
 struct Case {

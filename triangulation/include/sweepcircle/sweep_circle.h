@@ -511,20 +511,26 @@ class SweepCircle {
   /// as the paper's monotone-polygon triangulation does: the ear at the lowest vertex, then at
   /// the lower of its two neighbours, and so on, while the ear is valid (exact) -- each step a
   /// valid ear, so the frontier stays strictly star-shaped.
+  /// The walks down and up a basin stop after this many vertices: a long monotone frontier
+  /// chain (points on curves) would otherwise be walked again for every site. Only a heuristic
+  /// is cut short; the finalization still completes the triangulation.
+  static constexpr std::uint32_t max_basin_walk = 64;
+
   void basin_right(std::uint32_t v) {
     if (frontier_.size < 5) return;
     const std::uint32_t w = frontier_.next(frontier_.next(v));
     if (!basin_test(v, w)) return;
     std::uint32_t b = w;
     double rb = radius_of(b);
-    for (std::uint32_t x = frontier_.next(b); x != v; x = frontier_.next(x)) {
+    std::uint32_t steps = 0;
+    for (std::uint32_t x = frontier_.next(b); x != v && ++steps < max_basin_walk; x = frontier_.next(x)) {
       const double rx = radius_of(x);
       if (!(rx < rb)) break;
       b = x, rb = rx;
     }
     std::uint32_t top = b;
     double rt = rb;
-    for (std::uint32_t x = frontier_.next(top); x != v; x = frontier_.next(x)) {
+    for (std::uint32_t x = frontier_.next(top); x != v && ++steps < 2 * max_basin_walk; x = frontier_.next(x)) {
       const double rx = radius_of(x);
       if (!(rx > rt)) break;
       top = x, rt = rx;
@@ -538,14 +544,15 @@ class SweepCircle {
     if (!basin_test(v, w)) return;
     std::uint32_t b = w;
     double rb = radius_of(b);
-    for (std::uint32_t x = frontier_.prev[b]; x != v; x = frontier_.prev[x]) {
+    std::uint32_t steps = 0;
+    for (std::uint32_t x = frontier_.prev[b]; x != v && ++steps < max_basin_walk; x = frontier_.prev[x]) {
       const double rx = radius_of(x);
       if (!(rx < rb)) break;
       b = x, rb = rx;
     }
     std::uint32_t top = b;
     double rt = rb;
-    for (std::uint32_t x = frontier_.prev[top]; x != v; x = frontier_.prev[x]) {
+    for (std::uint32_t x = frontier_.prev[top]; x != v && ++steps < 2 * max_basin_walk; x = frontier_.prev[x]) {
       const double rx = radius_of(x);
       if (!(rx > rt)) break;
       top = x, rt = rx;
