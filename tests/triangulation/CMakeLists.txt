@@ -14,3 +14,5 @@ if(TARGET sweepcircle_io)
       SWEEPCIRCLE_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/../shared/fixtures")
   endif()
 endif()
+sweepcircle_add_test(property_triangulation_test SOURCES property_triangulation_test.cpp
+  LIBS sweepcircle::triangulation sweepcircle_point_sets)
