@@ -37,3 +37,6 @@ if(_capi_gfortran)
     COMMAND ${_capi_gfortran} -std=f2018 -Wall -Wextra -pedantic -Werror -fsyntax-only
             -J ${CMAKE_CURRENT_BINARY_DIR} ${SWEEPCIRCLE_FORTRAN_MODULE_SOURCE})
 endif()
+
+# Out of memory at every allocation of a call (its own executable: it replaces operator new).
+sweepcircle_add_test(capi_oom_test SOURCES capi_oom_test.cpp LIBS sweepcircle::c sweepcircle_point_sets)
