@@ -26,5 +26,5 @@ if(_sweepcircle_c_type STREQUAL "SHARED_LIBRARY")
 endif()
 
 # The Fortran bindings are source (a .mod file is compiler-specific): users compile this file.
-set(SWEEPCIRCLE_FORTRAN_MODULE_SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/fortran/sweepcircle.f90"
+set(sweepcircle_FORTRAN_MODULE_SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/fortran/sweepcircle.f90"
   CACHE INTERNAL "the sweepcircle Fortran module (iso_c_binding interface to sweepcircle::c)")

@@ -26,7 +26,7 @@ if(TARGET sweepcircle_c)
   list(APPEND _sweepcircle_targets sweepcircle_c)
   install(FILES "${PROJECT_SOURCE_DIR}/capi/include/sweepcircle/sweepcircle.h"
           DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/sweepcircle" COMPONENT sweepcircle_development)
-  install(FILES "${SWEEPCIRCLE_FORTRAN_MODULE_SOURCE}"
+  install(FILES "${sweepcircle_FORTRAN_MODULE_SOURCE}"
           DESTINATION "${CMAKE_INSTALL_DATADIR}/sweepcircle/fortran" COMPONENT sweepcircle_development)
 endif()
 

@@ -35,7 +35,7 @@ find_program(_capi_gfortran gfortran)
 if(_capi_gfortran)
   add_test(NAME capi_fortran_module_compiles_cleanly
     COMMAND ${_capi_gfortran} -std=f2018 -Wall -Wextra -pedantic -Werror -fsyntax-only
-            -J ${CMAKE_CURRENT_BINARY_DIR} ${SWEEPCIRCLE_FORTRAN_MODULE_SOURCE})
+            -J ${CMAKE_CURRENT_BINARY_DIR} ${sweepcircle_FORTRAN_MODULE_SOURCE})
 endif()
 
 # Out of memory at every allocation of a call (its own executable: it replaces operator new).
