@@ -32,44 +32,34 @@ __extension__ typedef unsigned __int128 uint128_t;
 /// multiple of 2^(e0 + ctz(M)). So E = min(e0 + ctz M) and the test is max(e0 + 53) - E <= Bits.
 /// Integers and short mantissas (the classroom grid, integer input) pass whatever their spread.
 template <int Bits, int N>
-bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
+inline bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
   static_assert(Bits >= 53 && Bits <= 62, "a 53-bit mantissa shifted into an int64");
-  std::uint64_t mant[N];
-  int low[N], sign[N];
-  int lo = 1 << 20, hi = -(1 << 20);
-  bool any = false;
+  // Branch-free: zeros get low = +big and top = -big so that they bound nothing.
+  constexpr int big = 1 << 20;
+  std::uint64_t mant[N], neg[N];
+  int low[N];
+  int lo = big, hi = -big;
   for (int i = 0; i < N; ++i) {
     std::uint64_t bits;
     std::memcpy(&bits, &v[i], sizeof bits);
-    const int f = static_cast<int>((bits >> 52) & 0x7ff);
-    std::uint64_t m = bits & 0x000fffffffffffffULL;
-    sign[i] = static_cast<int>(bits >> 63);
-    if (f == 0 && m == 0) {  // +-0
-      mant[i] = 0;
-      low[i] = 0;
-      continue;
-    }
-    any = true;
-    const int e0 = f == 0 ? -1074 : f - 1075;
-    if (f != 0) m |= 0x0010000000000000ULL;
-    const int tz = __builtin_ctzll(m);
+    const std::uint64_t mag = bits & 0x7fffffffffffffffULL;
+    const int f = static_cast<int>(mag >> 52);
+    const std::uint64_t m =
+        (mag & 0x000fffffffffffffULL) | (static_cast<std::uint64_t>(f != 0) << 52);
+    const int e0 = (f != 0 ? f : 1) - 1075;
+    const int tz = __builtin_ctzll(m | (1ULL << 63));  // 63 only for zero
+    const bool zero = mag == 0;
     mant[i] = m >> tz;
-    low[i] = e0 + tz;
+    neg[i] = bits >> 63;
+    low[i] = zero ? big : e0 + tz;
     lo = low[i] < lo ? low[i] : lo;
-    hi = e0 + 53 > hi ? e0 + 53 : hi;
+    const int top = zero ? -big : e0 + 53;
+    hi = top > hi ? top : hi;
   }
-  if (!any) {
-    for (auto& x : X) x = 0;
-    return true;
-  }
-  if (hi - lo > Bits) return false;
+  if (hi - lo > Bits) return false;  // (all zero: hi = -big < lo, every X = 0 below)
   for (int i = 0; i < N; ++i) {
-    if (mant[i] == 0) {
-      X[i] = 0;
-      continue;
-    }
-    const std::int64_t m = static_cast<std::int64_t>(mant[i] << (low[i] - lo));
-    X[i] = sign[i] ? -m : m;
+    const std::uint64_t m = mant[i] << ((low[i] - lo) & 63);  // zeros: 0 << anything
+    X[i] = static_cast<std::int64_t>((m ^ (0 - neg[i])) + neg[i]);  // conditional negation
   }
   return true;
 }
