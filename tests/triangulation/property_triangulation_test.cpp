@@ -42,9 +42,9 @@ Triangulation checked(const std::vector<Point2>& p) {
   return t;
 }
 
-// Points with integer coordinates in [0, side]: duplicates, collinear runs, cocircular sets.
+// Up to about 400 points with integer coordinates in [0, side]: duplicates, collinear runs, cocircular sets.
 rc::Gen<std::vector<Point2>> lattice_points() {
-  return rc::gen::mapcat(rc::gen::inRange(1, 40), [](int side) {
+  return rc::gen::scale(4, rc::gen::mapcat(rc::gen::inRange(1, 40), [](int side) {
     return rc::gen::map(rc::gen::container<std::vector<std::pair<int, int>>>(
                             rc::gen::pair(rc::gen::inRange(0, side + 1), rc::gen::inRange(0, side + 1))),
                         [](const std::vector<std::pair<int, int>>& c) {
@@ -52,13 +52,13 @@ rc::Gen<std::vector<Point2>> lattice_points() {
                           for (const auto& [x, y] : c) p.push_back({double(x), double(y)});
                           return p;
                         });
-  });
+  }));
 }
 
 // Random 53-bit doubles in [1, 2) times 2^e, one e per set anywhere in the double range (so
 // the coordinates can be subnormal or near DBL_MAX), with random signs.
 rc::Gen<std::vector<Point2>> scaled_points() {
-  return rc::gen::mapcat(rc::gen::inRange(-1074, 1023), [](int e) {
+  return rc::gen::scale(4, rc::gen::mapcat(rc::gen::inRange(-1074, 1023), [](int e) {
     return rc::gen::map(rc::gen::container<std::vector<std::pair<std::uint64_t, std::uint64_t>>>(
                             rc::gen::pair(rc::gen::arbitrary<std::uint64_t>(), rc::gen::arbitrary<std::uint64_t>())),
                         [e](const std::vector<std::pair<std::uint64_t, std::uint64_t>>& bits) {
@@ -71,7 +71,7 @@ rc::Gen<std::vector<Point2>> scaled_points() {
                           for (const auto& [a, b] : bits) p.push_back({coordinate(a), coordinate(b)});
                           return p;
                         });
-  });
+  }));
 }
 
 RC_GTEST_PROP(TriangulateProperty, ValidOnLatticeSets, ()) { checked(*lattice_points()); }

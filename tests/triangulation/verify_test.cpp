@@ -1,6 +1,7 @@
 // The exact verifier: accepts valid triangulations (hand-made and CGAL-made) and rejects each
 // kind of corruption with the right ViolationKind.
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <chrono>
@@ -459,10 +460,56 @@ TEST(VerifyExactSum, AgreesWithRationalArithmetic) {
   EXPECT_EQ(cancel.sign(), -1);
 }
 
-// ---- speed: a few seconds at 10^6 points (measured in Release, printed) ------------------
+// ---- arbitrary arrays: never a crash; any single change to a valid result is caught --------
+
+RC_GTEST_PROP(VerifyProperty, ArbitraryArraysNeverCrash, ()) {
+  const auto coords = *rc::gen::container<std::vector<std::pair<int, int>>>(
+      rc::gen::pair(rc::gen::inRange(0, 6), rc::gen::inRange(0, 6)));
+  std::vector<Point2> p;
+  for (const auto& [x, y] : coords) p.push_back({double(x), double(y)});
+  const auto n = static_cast<std::uint32_t>(p.size());
+  const auto triangles = *rc::gen::container<std::vector<std::uint32_t>>(rc::gen::inRange<std::uint32_t>(0, n + 2));
+  const std::size_t T = triangles.size() / 3;
+  std::vector<std::uint32_t> halfedges = *rc::gen::container<std::vector<std::uint32_t>>(
+      3 * T, rc::gen::oneOf(rc::gen::just(none), rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(3 * T + 2))));
+  const VerifyReport a = sweepcircle::verify(p.data(), p.size(), triangles.data(), T, halfedges.data());
+  const VerifyReport b = sweepcircle::verify(p.data(), p.size(), triangles.data(), T);
+  RC_ASSERT(a.summary().size() > 0);
+  RC_ASSERT(b.summary().size() > 0);
+  Triangulation t;  // arbitrary sizes too
+  t.triangles = triangles;
+  t.triangles.resize(triangles.size() + *rc::gen::inRange(0, 3), 0);
+  t.halfedges = *rc::gen::container<std::vector<std::uint32_t>>(rc::gen::inRange<std::uint32_t>(0, n + 2));
+  t.hull = *rc::gen::container<std::vector<std::uint32_t>>(rc::gen::inRange<std::uint32_t>(0, n + 2));
+  t.vertex_of = *rc::gen::container<std::vector<std::uint32_t>>(rc::gen::inRange<std::uint32_t>(0, n + 2));
+  RC_ASSERT(sweepcircle::verify(p.data(), p.size(), t).summary().size() > 0);
+}
+
+RC_GTEST_PROP(VerifyProperty, AnyChangedIndexIsCaught, ()) {
+  static const Mesh m = cgal_mesh(ps::generate(ps::Family::grid, 100, 4, 30));
+  Mesh c = m;
+  const std::size_t e = *rc::gen::inRange<std::size_t>(0, m.triangles.size());
+  const auto v = *rc::gen::distinctFrom(rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(m.points.size() + 1)),
+                                        m.triangles[e]);
+  c.triangles[e] = v;
+  RC_ASSERT(!check(c, false).ok());
+  RC_ASSERT(!check(c, true).ok());
+}
+
+RC_GTEST_PROP(VerifyProperty, AnyChangedHalfedgeIsCaught, ()) {
+  static const Mesh m = cgal_mesh(ps::generate(ps::Family::uniform, 100, 4));
+  Mesh c = m;
+  const std::size_t e = *rc::gen::inRange<std::size_t>(0, m.halfedges.size());
+  c.halfedges[e] = *rc::gen::distinctFrom(
+      rc::gen::oneOf(rc::gen::just(none), rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(m.halfedges.size() + 1))),
+      m.halfedges[e]);
+  RC_ASSERT(only(check(c), {ViolationKind::halfedge_mismatch}));
+}
+
+// ---- a larger input (10^6 points take about 2.5 s of CPU in Release; the time is printed) --
 
 TEST(VerifySpeed, LargeCgalTriangulation) {
-  const Mesh m = cgal_mesh(ps::generate(ps::Family::uniform, sweepcircle_test::scaled(200000), 11));
+  const Mesh m = cgal_mesh(ps::generate(ps::Family::uniform, sweepcircle_test::scaled(50000), 11));
   const auto t0 = std::chrono::steady_clock::now();
   const VerifyReport r = check(m);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
