@@ -22,15 +22,13 @@ namespace detail {
 struct Frontier {
   // No `next` array: the next vertex is where the frontier half-edge ends (4 bytes per point
   // saved, see next()). edge[v] == none when v is not on the frontier.
-  std::vector<std::uint32_t> prev, edge;
+  huge_vector<std::uint32_t> prev, edge;
   std::vector<std::uint32_t> table;
   const std::vector<std::uint32_t>* tri = nullptr;  // the mesh's vertex array
   std::uint32_t size = 0;      // vertices on the frontier
   std::uint32_t start = none;  // some vertex on the frontier
 
   void init(std::uint32_t vertices, std::size_t hash_size, const std::vector<std::uint32_t>& mesh_tri) {
-    reserve_huge(prev, vertices);
-    reserve_huge(edge, vertices);
     prev.assign(vertices, none);
     edge.assign(vertices, none);
     table.assign(hash_size, none);

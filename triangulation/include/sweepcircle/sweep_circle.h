@@ -206,11 +206,9 @@ class SweepCircle {
     // Keys: squared distance from the pole, radix sorted; duplicates merged.
     frame_ = Frame::fit(xmin, ymin, xmax, ymax);
     frame_.set_origin(pole_);
-    std::vector<std::uint32_t> order;
+    huge_vector<std::uint32_t> order;
     {
-      std::vector<std::uint64_t> keys;
-      reserve_huge(keys, n_);
-      reserve_huge(order, n_);
+      huge_vector<std::uint64_t> keys;
       keys.resize(n_);
       order.resize(n_);
       for (std::size_t i = 0; i < n_; ++i) {
@@ -228,8 +226,8 @@ class SweepCircle {
     for (const auto& d : duplicates_)
       for (std::uint32_t& s : seed)
         if (d.first == s) s = d.second;
-    reserve_huge(pts_, m_);
-    reserve_huge(orig_, m_);
+    pts_.reserve(m_);
+    orig_.reserve(m_);
     for (std::uint32_t s : seed) {
       orig_.push_back(s);
       pts_.push_back(input_[s]);
@@ -239,7 +237,7 @@ class SweepCircle {
       orig_.push_back(i);
       pts_.push_back(input_[i]);
     }
-    order = std::vector<std::uint32_t>();
+    order = huge_vector<std::uint32_t>();
 
     // The first triangle and the initial frontier 0 -> 1 -> 2 (Figure 5).
     reserve_huge(mesh_.tri, 6 * std::size_t{m_});
@@ -729,7 +727,7 @@ class SweepCircle {
 
   // ---- output ----------------------------------------------------------------------------
   void write_output(Triangulation& out) {
-    pts_ = std::vector<Point2>();
+    pts_ = huge_vector<Point2>();
     // vertex_of is made last, when the sweep's arrays are freed (a lower memory peak).
     reserve_huge(out.vertex_of, n_);
     out.vertex_of.resize(n_);
@@ -752,8 +750,8 @@ class SweepCircle {
   Point2 pole_{0, 0};
   bool have_pole_ = false;
   std::uint32_t m_ = 0;
-  std::vector<Point2> pts_;         // the distinct points in sweep order
-  std::vector<std::uint32_t> orig_;  // sweep index -> input index
+  huge_vector<Point2> pts_;         // the distinct points in sweep order
+  huge_vector<std::uint32_t> orig_;  // sweep index -> input index
   Mesh mesh_;
   Frontier frontier_;
   std::vector<std::uint32_t> stack_, deferred_;

@@ -92,7 +92,8 @@ inline std::uint64_t key_bits(double v) {
 
 /// Sorts idx by keys (both permuted). Stable LSD radix sort on the top 44 bits (11-bit digits):
 /// the lower mantissa bits are left out, as the keys are only a hint.
-inline void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& idx) {
+template <class Keys, class Indices>
+void radix_sort(Keys& keys, Indices& idx) {
   const std::size_t n = keys.size();
   if (n < 512) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> v(n);
@@ -111,10 +112,8 @@ inline void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32
   for (auto& h : hist) h.fill(0);
   for (std::size_t i = 0; i < n; ++i)
     for (int p = 0; p < passes; ++p) ++hist[p][(keys[i] >> (low + bits * p)) & (buckets - 1)];
-  std::vector<std::uint64_t> k2;
-  std::vector<std::uint32_t> i2;
-  reserve_huge(k2, n);
-  reserve_huge(i2, n);
+  Keys k2;
+  Indices i2;
   k2.resize(n);
   i2.resize(n);
   for (int p = 0; p < passes; ++p) {
@@ -142,8 +141,8 @@ inline void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32
 /// by the smallest input index with its coordinates, in key order; `duplicates` receives
 /// (i, that index) for every other input i. Duplicates have equal keys, so only runs of equal
 /// keys are compared.
-inline void merge_duplicates(const Point2* points, const std::vector<std::uint64_t>& keys,
-                             std::vector<std::uint32_t>& idx,
+template <class Keys, class Indices>
+void merge_duplicates(const Point2* points, const Keys& keys, Indices& idx,
                              std::vector<std::pair<std::uint32_t, std::uint32_t>>& duplicates) {
   const std::size_t n = idx.size();
   std::size_t out = 0;
