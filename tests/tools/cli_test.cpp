@@ -450,3 +450,20 @@ TEST_F(Cli, AFailedRunLeavesAnExistingOutputUntouched) {
   EXPECT_EQ(slurp(path("p.ele")), before);
   EXPECT_EQ(files(), (std::set<std::string>{"p.txt", "p.ele"}));
 }
+
+TEST_F(Cli, InterruptedWriteLeavesNoTemporary) {
+  // Ctrl-C while writing: either the run finished first (then the file is complete) or nothing
+  // at all is left -- never a half-written temporary.
+  const std::string cmd = "cd '" + dir_ + "' && { '" SWEEPCIRCLE_CLI
+                          "' generate --dist uniform -n 3000000 -o big.node & pid=$!; sleep 0.1; "
+                          "kill -INT $pid 2>/dev/null; wait $pid; } >/dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  (void)rc;
+  const std::set<std::string> left = files();
+  std::string names;
+  for (const std::string& n : left) names += n + " ";
+  EXPECT_TRUE(left.empty() || left == std::set<std::string>{"big.node"}) << names;
+  if (left.count("big.node")) {
+    EXPECT_EQ(io::read_points(path("big.node"), io::PointFormat::node).points.size(), 3000000u);
+  }
+}

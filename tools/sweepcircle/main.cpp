@@ -6,6 +6,7 @@
 #include <string>
 
 #include <sweepcircle/io/input.h>
+#include <sweepcircle/io/output.h>
 #include <sweepcircle/triangulation.h>
 
 #include "cli.h"
@@ -96,6 +97,7 @@ int dispatch(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace sweepcircle::cli;
+  sweepcircle::io::remove_temporaries_on_signals();  // Ctrl-C leaves no half-written temporary
   try {
     return dispatch(argc, argv);
   } catch (const UsageError& e) {

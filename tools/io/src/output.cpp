@@ -2,6 +2,7 @@
 #include <sweepcircle/io/output.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include <csignal>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -62,6 +64,22 @@ void Sink::flush() {
 
 // ---------------------------------------------------------------------------------- AtomicFile
 
+namespace {
+// The temporary being written, for the signal handler (a plain pointer: handlers may only read
+// lock-free atomics; the string it points to lives as long as the AtomicFile).
+std::atomic<const char*> active_temporary{nullptr};
+
+extern "C" void remove_temporary_and_die(int sig) {
+  if (const char* path = active_temporary.load()) ::unlink(path);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+}  // namespace
+
+void remove_temporaries_on_signals() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) std::signal(sig, remove_temporary_and_die);
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (path_ == "-") {
     sink_.attach(STDOUT_FILENO, "stdout");
@@ -80,6 +98,8 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   fd_ = ::mkstemp(name.data());
   if (fd_ < 0) throw FileError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
   temp_path_.assign(name.data());
+  temp_path_c_ = std::move(name);
+  active_temporary.store(temp_path_c_.data());
   sink_.attach(fd_, path_);
 }
 
@@ -98,14 +118,19 @@ void AtomicFile::commit() {
     throw FileError(path_, 0, std::string("write failed: ") + std::strerror(e));
   }
   fd_ = -1;
-  if (::rename(temp_path_.c_str(), path_.c_str()) != 0)
-    throw FileError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
-  committed_ = true;
+  const bool renamed = ::rename(temp_path_.c_str(), path_.c_str()) == 0;
+  const int e = errno;
+  if (renamed) {
+    committed_ = true;
+    active_temporary.store(nullptr);
+  }
+  if (!renamed) throw FileError(path_, 0, std::string("cannot write: ") + std::strerror(e));
 }
 
 AtomicFile::~AtomicFile() {
   if (fd_ >= 0) ::close(fd_);
   if (!committed_ && !temp_path_.empty()) ::unlink(temp_path_.c_str());
+  if (!temp_path_c_.empty() && active_temporary.load() == temp_path_c_.data()) active_temporary.store(nullptr);
 }
 
 // ----------------------------------------------------------------------------- formats, names

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <sweepcircle/io/input.h>
 #include <sweepcircle/types.h>
@@ -66,10 +67,16 @@ class AtomicFile {
  private:
   std::string path_;
   std::string temp_path_;
+  std::vector<char> temp_path_c_;  // what the signal handler unlinks
   int fd_ = -1;
   Sink sink_;
   bool committed_ = false;
 };
+
+/// For programs: on SIGINT, SIGTERM, SIGHUP or SIGPIPE, remove the temporary of the AtomicFile
+/// being written (if any), then die of the signal as usual. (One process-wide slot: the program
+/// writes one file at a time.)
+void remove_temporaries_on_signals();
 
 enum class MeshFormat { ele, off, obj, vtk, svg };
 
