@@ -5,3 +5,8 @@ if(CGAL_FOUND)
 else()
   sweepcircle_add_test(kernel_tests SOURCES ${_kernel_test_sources} LIBS sweepcircle::kernel)
 endif()
+# g++ 12 at -O2 with ASan reports a false -Wmaybe-uninitialized inside Boost's cpp_int (through
+# boost::rational::normalize for cpp_rational); it is in Boost, not in this project.
+if(TARGET kernel_tests AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(kernel_tests PRIVATE -Wno-maybe-uninitialized)
+endif()
