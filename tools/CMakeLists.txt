@@ -14,6 +14,10 @@ target_include_directories(sweepcircle_io PUBLIC ${SWEEPCIRCLE_IO_INCLUDE_DIR})
 target_link_libraries(sweepcircle_io PUBLIC sweepcircle::kernel PRIVATE sweepcircle_warnings)
 target_compile_features(sweepcircle_io PUBLIC cxx_std_17)
 
+# Reading speed against bare std::from_chars (not built by default).
+add_executable(sweepcircle_io_read_bench EXCLUDE_FROM_ALL io/bench/read_node.cpp)
+target_link_libraries(sweepcircle_io_read_bench PRIVATE sweepcircle_io sweepcircle_point_sets sweepcircle_warnings)
+
 # The program needs triangulate() and verify(); until those headers exist the rest still builds.
 set(_tri_include ${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle)
 if(NOT EXISTS ${_tri_include}/triangulation.h OR NOT EXISTS ${_tri_include}/verify_impl.h)
@@ -40,3 +44,4 @@ if(CGAL_FOUND)
   target_compile_definitions(sweepcircle PRIVATE SWEEPCIRCLE_HAVE_CGAL=1)
 endif()
 install(TARGETS sweepcircle RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT sweepcircle_runtime)
+
