@@ -5,7 +5,9 @@
 //   AdaptiveKernel (default, exact)      adaptive_kernel.h
 //   ExactKernel<Number> (oracle)         exact_kernel.h
 //   FloatKernel (non-robust baseline)    float_kernel.h
-//   Counting<K> (call counts)            counting_kernel.h
+//   Counting<K> (call and stage counts)  counting_kernel.h
+//   expansion arithmetic                 expansion.h (two_sum, two_product, expansions)
+//   the exact stages                     predicates/adaptive_stages.h, predicates/integer_stage.h
 //   CgalKernel<K> (needs CGAL)           cgal_kernel.h, include it yourself
 //
 // The free functions below are exact for every finite double input.

@@ -12,6 +12,10 @@
 //   k.orient3d(a, b, c, d) -> Sign   Point3; required only of a full (3D) kernel
 //   k.insphere(a, b, c, d, e) -> Sign Point3; required only of a full (3D) kernel
 //
+// Optional: a kernel may also offer staged overloads k.orient2d(a, b, c, AdaptiveStage&) etc.
+// (AdaptiveKernel does) that report which stage settled the call; Counting<K> detects them and
+// counts per stage (counting_kernel.h). Algorithms never need them.
+//
 // The triangulation needs exactly the three planar predicates (is_planar_kernel_v). Everything
 // else it computes -- squared distances, pseudo-angles, hash buckets -- is a floating-point hint
 // that only ranks or proposes; every decision goes through these predicates. A kernel that is
