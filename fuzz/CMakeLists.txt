@@ -73,6 +73,9 @@ if(EXISTS ${_tri_include}/triangulation.h AND EXISTS ${_tri_include}/verify_impl
     target_link_libraries(fuzz_triangulation PRIVATE CGAL::CGAL)
     target_compile_definitions(fuzz_triangulation PRIVATE SWEEPCIRCLE_FUZZ_HAVE_CGAL=1)
   endif()
+  if(NOT SWEEPCIRCLE_HAVE_GMP)  # cpp_rational: the exact-kernel comparison is much slower
+    target_compile_definitions(fuzz_triangulation PRIVATE SWEEPCIRCLE_FUZZ_EXACT_LIMIT=40)
+  endif()
 endif()
 
 # The command-line tool's readers, compiled into the target itself so that they carry the

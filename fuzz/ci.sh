@@ -2,9 +2,9 @@
 # CI stage of the fuzzers (run by scripts/run-tests.sh after the ctest stages, which already
 # replayed the corpora in the g++ builds):
 #   1. build the libFuzzer targets with clang (fuzz/build.sh, build/fuzz);
-#   2. replay each target's corpus and crashers under libFuzzer + ASan + UBSan;
-#   3. fuzz each target for FUZZ_SECONDS (default 30) from its corpus; any crash fails CI;
-#   4. check that fuzz/oss-fuzz/build.sh builds every target with OSS-Fuzz's libFuzzer settings.
+#   2. per target, replay its corpus and crashers under libFuzzer + ASan + UBSan, then fuzz it
+#      for FUZZ_SECONDS (default 30); any crash fails CI;
+#   3. check that fuzz/oss-fuzz/build.sh builds every target with OSS-Fuzz's libFuzzer settings.
 # New inputs go to a scratch directory, never into the checked-in corpus (fuzz/run.sh merges).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -35,16 +35,14 @@ for t in "${targets[@]}"; do
   bin="$build/fuzz/fuzz_$t"
   inputs=("$here/corpus/$t")
   [ -d "$here/crashers/$t" ] && inputs+=("$here/crashers/$t")
-  echo "=== fuzz/ci: $t: replay ${inputs[*]#$root/} ==="
-  if ! "$bin" -runs=0 "${inputs[@]}" > "$build/ci-$t-replay.log" 2>&1; then
-    tail -40 "$build/ci-$t-replay.log"; failed+=("$t(replay)"); continue
-  fi
   scratch="$build/ci-scratch/$t"
   rm -rf "$scratch" && mkdir -p "$scratch/new" "$scratch/artifacts"
   dict=()
   if [ -f "$here/dict/$t.dict" ]; then dict=(-dict="$here/dict/$t.dict")
   elif [[ "$kernel_targets" == *" $t "* ]]; then dict=(-dict="$here/dict/kernel.dict"); fi
-  echo "=== fuzz/ci: $t: fuzzing ${seconds}s ==="
+  # libFuzzer first runs every given input (corpus and crashers: the regression replay), then
+  # fuzzes; a failing input of either kind fails CI.
+  echo "=== fuzz/ci: $t: replay ${inputs[*]#$root/}, then fuzz ${seconds}s ==="
   if ! "$bin" -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$scratch/artifacts/" \
       "${dict[@]}" "$scratch/new" "${inputs[@]}" > "$build/ci-$t-fuzz.log" 2>&1; then
     grep -E -A30 'sweepcircle fuzz|==ERROR|runtime error|deadly signal' "$build/ci-$t-fuzz.log" | head -60
@@ -63,9 +61,13 @@ if wait "$oss_pid"; then
     if [ ! -x "$oss/out/$t" ] || [ ! -s "$oss/out/${t}_seed_corpus.zip" ]; then
       echo "fuzz/ci: OSS-Fuzz build lacks $t or ${t}_seed_corpus.zip"; failed+=("oss-fuzz:$t"); continue
     fi
-    # The built target must run its own seed corpus.
+    # The built target must run inputs of its seed zip (the first 20 seed-* files: without GMP
+    # the exact-kernel comparisons of the triangulation target are slow, and the full corpus
+    # already ran above).
     mkdir -p "$oss/seeds/$t" && (cd "$oss/seeds/$t" && unzip -q "$oss/out/${t}_seed_corpus.zip")
-    if ! "$oss/out/$t" -runs=0 "$oss/seeds/$t" > "$build/ci-oss-$t.log" 2>&1; then
+    mapfile -t some < <(find "$oss/seeds/$t" -type f -name 'seed-*' | sort | head -20)
+    ((${#some[@]})) || mapfile -t some < <(find "$oss/seeds/$t" -type f | sort | head -20)
+    if ! "$oss/out/$t" "${some[@]}" > "$build/ci-oss-$t.log" 2>&1; then
       tail -20 "$build/ci-oss-$t.log"; failed+=("oss-fuzz:$t(seeds)")
     fi
   done

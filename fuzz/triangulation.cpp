@@ -37,7 +37,12 @@ using sweepcircle::Point2;
 using sweepcircle::fuzz::ByteReader;
 
 constexpr std::size_t max_points = 3000;
-constexpr std::size_t exact_limit = 200;
+// Inputs up to this many points are also triangulated with ExactKernel<> (slow, more so with
+// Boost's cpp_rational in GMP-less builds, which set a smaller limit).
+#ifndef SWEEPCIRCLE_FUZZ_EXACT_LIMIT
+#define SWEEPCIRCLE_FUZZ_EXACT_LIMIT 200
+#endif
+constexpr std::size_t exact_limit = SWEEPCIRCLE_FUZZ_EXACT_LIMIT;
 
 using Triangle = std::array<Point2, 3>;
 
