@@ -9,7 +9,7 @@ set key top left
 
 if (has("growth.dat")) {
   set output dir."/growth.svg"
-  set title "Time per point, uniform points (cold: fresh process; warm: second run)"
+  set title "Time per point, uniform points (wall: cold = fresh process, warm = second run; and CPU)"
   set logscale x
   set xlabel "n"
   set ylabel "ns per point"
@@ -17,7 +17,9 @@ if (has("growth.dat")) {
   plot dir."/growth.dat" using 1:2:3:4 with yerrorlines lw 2 title "sweepcircle (AdaptiveKernel)", \
        ""                using 1:5:6:7 with yerrorlines lw 2 title "CGAL Delaunay\\_triangulation\\_2<Epick>", \
        ""                using 1:8 with linespoints dt 2 title "sweepcircle, warm", \
-       ""                using 1:9 with linespoints dt 2 title "CGAL, warm"
+       ""                using 1:9 with linespoints dt 2 title "CGAL, warm", \
+       ""                using 1:12 with linespoints lw 2 dt 4 title "sweepcircle, CPU time", \
+       ""                using 1:13 with linespoints lw 2 dt 4 title "CGAL, CPU time"
   set output dir."/memory.svg"
   set title "Whole-process peak resident memory per point (input points included)"
   set ylabel "bytes per point"
