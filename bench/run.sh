@@ -21,7 +21,8 @@ scripts/setup.sh
 # Tests and tools are not needed here; leaving them out keeps the configure step short.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSWEEPCIRCLE_WERROR=ON \
   -DSWEEPCIRCLE_BUILD_TESTS=OFF -DSWEEPCIRCLE_BUILD_TOOLS=OFF >/dev/null
-cmake --build "$build" --target sweepcircle_paper -j "${JOBS:-2}"
+# Also the Google Benchmark program (sweepcircle vs CGAL), run by hand: see bench/results/README.md.
+cmake --build "$build" --target sweepcircle_paper sweepcircle_bench_triangulation -j "${JOBS:-2}"
 mkdir -p "$out"
 SWEEPCIRCLE_BENCH_COMMIT=${SWEEPCIRCLE_BENCH_COMMIT:-$(git rev-parse --short HEAD 2>/dev/null || echo unknown)}
 export SWEEPCIRCLE_BENCH_COMMIT
