@@ -4,9 +4,10 @@
 // The list holds the frontier vertices counter-clockwise around the pole O. For each frontier
 // vertex v, edge[v] is the half-edge v -> next[v] of the triangle inside the frontier (the
 // paper's "rightmost triangle" pointer). The table, h = 1 + floor(n / k) entries over a
-// pseudo-angle around O, holds for each bucket the last vertex put there; entries of vertices
-// that have left the frontier are skipped when read (next[v] == none). Only a hint: where a site
-// is on the frontier is decided by exact orientation tests (sweep_circle.h).
+// pseudo-angle around O, holds for each bucket the last vertex put there, or none; a vertex
+// leaving the frontier clears its own entry (sweep_circle.h), so every entry is live during the
+// sweep. Only a hint: where a site is on the frontier is decided by exact orientation tests
+// (sweep_circle.h).
 #pragma once
 
 #include <cmath>

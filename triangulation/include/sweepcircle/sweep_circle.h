@@ -160,6 +160,13 @@ class SweepCircle {
   double angle_of(const Point2& p) const { return pseudo_angle(frame_.dx(p), frame_.dy(p)); }
   double radius_of(std::uint32_t v) const { return std::sqrt(frame_.squared_distance(pts_[v])); }
   void hash_insert(std::uint32_t v) { frontier_.table[frontier_.bucket(angle_of(pts_[v]))] = v; }
+  /// Takes v off the frontier and out of the hash table, so that every table entry is live and
+  /// a table search never touches a vertex that has left (a cache miss each, at large n).
+  void leave_frontier(std::uint32_t v) {
+    std::uint32_t& entry = frontier_.table[frontier_.bucket(angle_of(pts_[v]))];
+    if (entry == v) entry = none;
+    frontier_.remove(v);
+  }
   /// Angle at b between b->a and b->c below pi/2 (the walk heuristic, Section 3.2).
   bool acute(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
     const Point2 &pa = pts_[a], &pb = pts_[b], &pc = pts_[c];
@@ -357,7 +364,7 @@ class SweepCircle {
     for (std::uint32_t j = 0; j < h; ++j) {
       stats_.count(&Stats::table_searches);
       const std::uint32_t x = frontier_.table[b];
-      if (x != none && frontier_.contains(x)) return x;
+      if (x != none) return x;  // live: leave_frontier() clears a leaving vertex's entry
       b = b == 0 ? h - 1 : b - 1;
     }
     return frontier_.start;
@@ -417,7 +424,7 @@ class SweepCircle {
       if (orient(s, sn, v) != Sign::negative || orient(sp, s, v) != Sign::negative) return false;
       const std::uint32_t e1 = mesh_.add_triangle(s, v, sn, none, none, frontier_.edge[s]);
       const std::uint32_t e0 = mesh_.add_triangle(sp, v, s, none, e1, frontier_.edge[sp]);
-      frontier_.remove(s);
+      leave_frontier(s);
       frontier_.insert_between(sp, v, sn);
       frontier_.edge[sp] = e0;
       frontier_.edge[v] = e1 + 1;
@@ -459,7 +466,7 @@ class SweepCircle {
   /// legalizes.
   void add_ear(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     const std::uint32_t e = mesh_.add_triangle(a, c, b, none, frontier_.edge[b], frontier_.edge[a]);
-    frontier_.remove(b);
+    leave_frontier(b);
     frontier_.edge[a] = e;
     stack_.push_back(e + 1);
     stack_.push_back(e + 2);
