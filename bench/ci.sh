@@ -10,8 +10,9 @@ jobs=${JOBS:-$(nproc)}
 [ -f "$build/CMakeCache.txt" ] || cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSWEEPCIRCLE_WERROR=ON
 cmake -S . -B "$build" >/dev/null  # picks up headers that appeared since the last configure
 targets=()
+known=$(cmake --build "$build" --target help)  # read whole: grep -q would break the pipe
 for t in sweepcircle_paper sweepcircle_bench_triangulation; do
-  if cmake --build "$build" --target help | grep -q "^\.\.\. $t\$"; then targets+=("$t"); fi
+  if grep -qx "\.\.\. $t" <<<"$known"; then targets+=("$t"); fi
 done
 if [ "${#targets[@]}" -eq 0 ]; then
   echo "bench/ci.sh: no benchmark targets configured (CGAL missing?); nothing to run"
