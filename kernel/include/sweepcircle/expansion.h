@@ -110,11 +110,10 @@ struct Expansion {
   double most_significant() const noexcept { return c[size - 1]; }
 };
 
-/// a - b as an expansion of one or two components.
-inline Expansion<2> difference(double a, double b) noexcept {
+/// The expansion x + y of an error-free transformation's result x and error y (|y| <= ulp(x)/2),
+/// with a zero error dropped.
+inline Expansion<2> from_error_free(double x, double y) noexcept {
   Expansion<2> e;
-  double x, y;
-  two_diff(a, b, x, y);
   if (y != 0) {
     e.c[0] = y;
     e.c[1] = x;
@@ -126,20 +125,18 @@ inline Expansion<2> difference(double a, double b) noexcept {
   return e;
 }
 
+/// a - b as an expansion of one or two components.
+inline Expansion<2> difference(double a, double b) noexcept {
+  double x, y;
+  two_diff(a, b, x, y);
+  return from_error_free(x, y);
+}
+
 /// a * b as an expansion of one or two components.
 inline Expansion<2> product(double a, double b) noexcept {
-  Expansion<2> e;
   double x, y;
   two_product(a, b, x, y);
-  if (y != 0) {
-    e.c[0] = y;
-    e.c[1] = x;
-    e.size = 2;
-  } else {
-    e.c[0] = x;
-    e.size = 1;
-  }
-  return e;
+  return from_error_free(x, y);
 }
 
 /// (a1 + a0) - (b1 + b0) for two-component expansions a1 + a0 and b1 + b0 (no zero elimination;
