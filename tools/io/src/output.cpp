@@ -207,6 +207,19 @@ void put_xyz(Sink& out, const Point2& p) {
 }
 }  // namespace
 
+/// One line per triangle: `tag v1 v2 v3`, vertex indices shifted by `first` (OFF and VTK
+/// number from 0 with tag "3"; OBJ from 1 with tag "f").
+static void put_faces(Sink& out, const MeshView& m, char tag, std::uint64_t first) {
+  for (std::size_t t = 0; t < m.triangle_count; ++t) {
+    out.put(tag);
+    for (int k = 0; k < 3; ++k) {
+      out.put(' ');
+      out.put_uint(std::uint64_t(m.triangles[3 * t + k]) + first);
+    }
+    out.put('\n');
+  }
+}
+
 void write_off(Sink& out, const MeshView& m) {
   out.put("OFF\n");
   out.put_uint(m.point_count);
@@ -214,14 +227,7 @@ void write_off(Sink& out, const MeshView& m) {
   out.put_uint(m.triangle_count);
   out.put(" 0\n");
   for (std::size_t i = 0; i < m.point_count; ++i) put_xyz(out, m.points[i]);
-  for (std::size_t t = 0; t < m.triangle_count; ++t) {
-    out.put('3');
-    for (int k = 0; k < 3; ++k) {
-      out.put(' ');
-      out.put_uint(m.triangles[3 * t + k]);
-    }
-    out.put('\n');
-  }
+  put_faces(out, m, '3', 0);
 }
 
 void write_obj(Sink& out, const MeshView& m) {
@@ -234,14 +240,7 @@ void write_obj(Sink& out, const MeshView& m) {
     out.put("v ");
     put_xyz(out, m.points[i]);
   }
-  for (std::size_t t = 0; t < m.triangle_count; ++t) {
-    out.put('f');
-    for (int k = 0; k < 3; ++k) {
-      out.put(' ');
-      out.put_uint(std::uint64_t(m.triangles[3 * t + k]) + 1);
-    }
-    out.put('\n');
-  }
+  put_faces(out, m, 'f', 1);
 }
 
 void write_vtk(Sink& out, const MeshView& m) {
@@ -255,14 +254,7 @@ void write_vtk(Sink& out, const MeshView& m) {
   out.put(' ');
   out.put_uint(4 * std::uint64_t(m.triangle_count));
   out.put('\n');
-  for (std::size_t t = 0; t < m.triangle_count; ++t) {
-    out.put('3');
-    for (int k = 0; k < 3; ++k) {
-      out.put(' ');
-      out.put_uint(m.triangles[3 * t + k]);
-    }
-    out.put('\n');
-  }
+  put_faces(out, m, '3', 0);
   out.put("CELL_TYPES ");
   out.put_uint(m.triangle_count);
   out.put('\n');
