@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -290,6 +291,28 @@ TEST(Constrained, SplitPieceThroughAnInputVertexOffTheSegment) {
   if (r.halfedges[stray] != ConstrainedTriangulation::none) r.segment_of[r.halfedges[stray]] = 0;
   const auto v = sweepcircle::verify_constrained(r, s.data(), s.size(), o);
   EXPECT_GE(v.count(sweepcircle::ConstrainedViolationKind::bad_segment_mark), 1u) << v.summary();
+}
+
+// A split cascade (found by the constrained fuzz target): four segments from ends on the line
+// y = 4 a few subnormals apart (and near y = 0) cross within a rounding error of those ends.
+// Each crossing rounds onto y = 4 just beyond the ends, the pieces through it cross again a
+// little further out, and so on: with a snap distance of two ulps of the crossing's own
+// (subnormal) coordinates the crossings crept outwards by factors of ~1.6 for thousands of
+// splits. The snap distance is now a few ulps at the scale of the pieces' ends, so the
+// pieces meet at the first split vertex: no more vertices than crossing pairs.
+TEST(Constrained, SplitNearSubnormalEndsSettles) {
+  const double dm = std::numeric_limits<double>::denorm_min();
+  const std::vector<Point2> p = {{0x1.ffffffffffffbp+1, 0x1.0000000000005p+1}, {6 * dm, 4},
+                                 {0x1.8000000000003p+1, 4 * dm}, {0x1.fffffffffffffp+1, 3 * dm},
+                                 {-6 * dm, 0x1.3ffffffffffffp+2}, {-4 * dm, 4}};
+  const std::vector<Segment> s = {{0, 1}, {2, 1}, {3, 4}, {5, 3}};
+  ConstrainedOptions o;
+  o.crossings = sweepcircle::CrossingPolicy::split;
+  std::string failure;
+  const ConstrainedTriangulation r = checked_cdt(p, s, failure, o);
+  ASSERT_EQ(failure, "") << failure;
+  EXPECT_GT(r.vertices.size(), p.size());
+  EXPECT_LE(r.vertices.size(), p.size() + s.size() * (s.size() - 1) / 2);
 }
 
 TEST(Constrained, VerifierCatchesAMissingSegment) {

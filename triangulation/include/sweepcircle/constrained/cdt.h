@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cmath>
 #include <deque>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -300,12 +301,24 @@ class ConstrainedMesh {
       split_failure(s, t, "splitting them where they cross does not settle (rounded crossing points keep creating crossings)");
     }
     const Point2 x = rounded_crossing(p_[a], p_[b], p_[p], p_[q]);
-    // Near-concurrent segments: a crossing within two ulps of an end of either piece (often a
-    // point an earlier split made) is snapped to it; otherwise each split would make a new
-    // crossing an ulp away, and so on.
+    // Near-concurrent segments: a crossing within a few ulps, at the scale of the four ends, of
+    // an end of either piece that an earlier split made is snapped to it (the nearest such);
+    // otherwise each split would make a new crossing a rounding error away, and so on (at the
+    // scale of the ends, not of X: near a subnormal coordinate the crossings would creep
+    // outwards by factors, one ulp of X at a time).
     std::uint32_t v = none;
-    for (const std::uint32_t c : {a, b, p, q})
-      if (v == none && c >= input_count_ && within_two_ulps(p_[c], x)) v = c;
+    {
+      const double tolerance = snap_tolerance({p_[a], p_[b], p_[p], p_[q]});
+      double best = HUGE_VAL;
+      for (const std::uint32_t c : {a, b, p, q}) {
+        if (c < input_count_) continue;
+        const double d = std::max(std::fabs(p_[c].x - x.x), std::fabs(p_[c].y - x.y));
+        if (d <= tolerance && d < best) {
+          best = d;
+          v = c;
+        }
+      }
+    }
     seg_[h] = none;
     if (he_[h] != none) seg_[he_[h]] = none;
     if (v == none) v = insert_vertex(x, h, s, t);
@@ -328,13 +341,14 @@ class ConstrainedMesh {
     return v;
   }
 
-  static bool within_two_ulps(const Point2& u, const Point2& x) {
-    const auto near = [](double c, double d) {
-      const double lo = std::nextafter(std::nextafter(d, -HUGE_VAL), -HUGE_VAL);
-      const double hi = std::nextafter(std::nextafter(d, HUGE_VAL), HUGE_VAL);
-      return lo <= c && c <= hi;
-    };
-    return near(u.x, x.x) && near(u.y, x.y);
+  /// Four ulps of the largest coordinate of `ends` (in magnitude): how far rounding the
+  /// crossing of two pieces between these ends may move it, with room for the ends' own
+  /// rounding when they were made by earlier splits.
+  static double snap_tolerance(std::initializer_list<Point2> ends) {
+    double largest = 0;
+    for (const Point2& e : ends) largest = std::max({largest, std::fabs(e.x), std::fabs(e.y)});
+    const double above = std::nextafter(largest, HUGE_VAL);
+    return 4 * (std::isfinite(above) ? above - largest : largest - std::nextafter(largest, 0.0));
   }
 
   /// The crossing point of the lines a-b and p-q (known to cross properly), exactly, each
@@ -620,7 +634,30 @@ ConstrainedTriangulation triangulate_constrained(const Point2* points, std::size
                                       : 0;
         order.push_back(key << 32 | s);
       }
-      if (options.crossings == CrossingPolicy::reject) std::sort(order.begin(), order.end());
+      if (options.crossings == CrossingPolicy::reject) {
+        std::sort(order.begin(), order.end());
+      } else {
+        // A segment over the same two ends as an earlier one is that segment (overlaps merge).
+        // Under split it must not be inserted again: the earlier one's pieces bend at rounded
+        // crossing points, and a second straight walk between the ends would lay a second
+        // chain beside them.
+        std::vector<std::uint64_t> ends(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) {
+          const std::uint32_t s = static_cast<std::uint32_t>(order[k]);
+          const std::uint32_t a = r.vertex_of[segments[s].a], b = r.vertex_of[segments[s].b];
+          ends[k] = std::uint64_t{std::min(a, b)} << 32 | std::max(a, b);
+        }
+        std::vector<std::uint32_t> by_ends(order.size());
+        for (std::uint32_t k = 0; k < by_ends.size(); ++k) by_ends[k] = k;
+        std::stable_sort(by_ends.begin(), by_ends.end(), [&](std::uint32_t i, std::uint32_t j) { return ends[i] < ends[j]; });
+        std::vector<bool> repeated(order.size(), false);
+        for (std::size_t k = 1; k < by_ends.size(); ++k)
+          repeated[by_ends[k]] = ends[by_ends[k]] == ends[by_ends[k - 1]];
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < order.size(); ++k)
+          if (!repeated[k]) order[kept++] = order[k];
+        order.resize(kept);
+      }
       for (const std::uint64_t k : order) {
         const std::uint32_t s = static_cast<std::uint32_t>(k);
         std::uint32_t a = r.vertex_of[segments[s].a], b = r.vertex_of[segments[s].b];

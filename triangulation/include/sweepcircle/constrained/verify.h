@@ -232,10 +232,11 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
       const std::uint32_t a = r.vertex_of[segments[s].a], b = r.vertex_of[segments[s].b];
       if (a == b) continue;
       if (split) {
-        // Crossings were split: a path of marked edges from a to b, the one with the fewest
-        // edges marked with another segment (0-1 breadth-first search): where s overlaps a
-        // segment of smaller index its edges carry that index, and pieces of near-concurrent
-        // segments can share an edge between added vertices, marked with one index only.
+        // Crossings were split: a path of edges marked s or a smaller index (an edge shared by
+        // several segments' pieces carries the smallest), the one with the fewest edges marked
+        // with another segment (0-1 breadth-first search). Larger indices are not followed: a
+        // later segment over the same ends (a duplicate, or pieces of near-concurrent ones)
+        // may bend through other split points, and a path along it could bypass s's own pieces.
         stamp[a] = static_cast<std::uint32_t>(s), cost[a] = 0, via[a] = none;
         deque.assign(1, a);
         for (std::size_t head = 0; head < deque.size();) {  // a deque in a vector: front part below head
@@ -243,7 +244,7 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
           if (u == b) break;
           for (std::uint32_t j = start[u]; j < start[u + 1]; ++j) {
             const std::uint32_t e = adj[j], w = tri[e] == u ? tri[next(e)] : tri[e];
-            if (seg[e] == none) continue;
+            if (seg[e] == none || seg[e] > s) continue;
             const std::uint32_t c = cost[u] + (seg[e] == s ? 0 : 1);
             if (stamp[w] == s && cost[w] <= c) continue;
             stamp[w] = static_cast<std::uint32_t>(s), cost[w] = c, via[w] = e;
