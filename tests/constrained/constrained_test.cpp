@@ -263,6 +263,31 @@ TEST(Constrained, SplitManyRandomCrossings) {
   }
 }
 
+// Under split a segment over the same ends as an earlier one (either direction) is that
+// segment: the result is the one without it. (Inserted again, its straight walk between the
+// ends would cross the earlier one's pieces, which bend at rounded crossing points.)
+TEST(Constrained, SplitDuplicateSegmentChangesNothing) {
+  ConstrainedOptions o;
+  o.crossings = sweepcircle::CrossingPolicy::split;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Point2> p(60);
+    for (Point2& q : p) q = {u(rng), u(rng)};
+    std::vector<Segment> s;
+    for (int k = 0; k < 30; ++k) s.push_back({static_cast<std::uint32_t>(rng() % p.size()), static_cast<std::uint32_t>(rng() % p.size())});
+    std::vector<Segment> doubled = s;
+    for (std::size_t k = 0; k < s.size(); k += 3) doubled.push_back(k % 2 ? s[k] : Segment{s[k].b, s[k].a});
+    std::string failure;
+    const auto once = checked_cdt(p, s, failure, o);
+    ASSERT_EQ(failure, "") << "seed " << seed << "\n" << failure;
+    const auto twice = checked_cdt(p, doubled, failure, o);
+    ASSERT_EQ(failure, "") << "seed " << seed << "\n" << failure;
+    EXPECT_EQ(twice.vertices, once.vertices) << "seed " << seed;
+    EXPECT_EQ(twice.triangles, once.triangles) << "seed " << seed;
+  }
+}
+
 // Two segments meeting near the far end of both (found by the constrained fuzz target): the
 // crossing rounds to (1e300, ~1.14e-300), so the piece from there to (1e300, 0) is vertical
 // and passes exactly through (1e300, 1e-300), the other segment's end, off the first segment's
