@@ -13,7 +13,9 @@
 //     chain of marked collinear edges from one end to the other (when nothing was eaten; with a
 //     valid triangulation this also means no triangle crosses a segment). With crossings split
 //     (added vertices), a path of marked edges from one end to the other, and every marked edge
-//     at an input vertex off its segment on such a path. The pieces bend at rounded crossing
+//     at an input vertex off its segment on a simple path between the segment's ends over edges
+//     marked with it or a smaller index (an edge several segments' pieces share carries the
+//     smallest; by Menger's theorem, a flow of two). The pieces bend at rounded crossing
 //     points (and at input vertices an earlier, straight piece passed through); how far they
 //     stray from the input line is not checked (see CrossingPolicy::split).
 //  3. Constrained Delaunay: every unmarked interior edge is locally Delaunay (exact in-circle).
@@ -100,6 +102,81 @@ inline bool between(const Point2& a, const Point2& b, const Point2& c) {
   const Point2& lo = up ? a : b;
   const Point2& hi = up ? b : a;
   return !lexicographically_less(c, lo) && !lexicographically_less(hi, c);
+}
+
+/// Whether the edge u-w lies on a simple path from a to b whose edges are those keep(e)
+/// accepts (e a half-edge in the adjacency `start`/`adj` of vertices). By Menger's theorem, iff
+/// two vertex-disjoint paths without u-w join {a, b} to {u, w}: a unit-capacity flow of two
+/// (vertices split into in and out, two breadth-first augmentations), over the part of the
+/// graph reachable from a and b.
+template <class Keep>
+bool on_simple_path(std::uint32_t a, std::uint32_t b, std::uint32_t u, std::uint32_t w,
+                    const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& adj,
+                    const std::vector<std::uint32_t>& tri, std::vector<std::uint32_t>& local_id, Keep keep) {
+  const auto other = [&](std::uint32_t e, std::uint32_t x) { return tri[e] == x ? tri[next(e)] : tri[e]; };
+  const auto usable = [&](std::uint32_t e, std::uint32_t x) {
+    const std::uint32_t y = other(e, x);
+    return keep(e) && !((x == u && y == w) || (x == w && y == u));
+  };
+  // Local numbering of the vertices reachable from a and b (local_id: none for every vertex
+  // on entry, restored on return).
+  std::vector<std::uint32_t> vertices = {a};
+  local_id[a] = 0;
+  if (b != a) local_id[b] = 1, vertices.push_back(b);
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+    for (std::uint32_t j = start[vertices[k]]; j < start[vertices[k] + 1]; ++j) {
+      if (!usable(adj[j], vertices[k])) continue;
+      const std::uint32_t y = other(adj[j], vertices[k]);
+      if (local_id[y] == none) {
+        local_id[y] = static_cast<std::uint32_t>(vertices.size());
+        vertices.push_back(y);
+      }
+    }
+  struct Restore {
+    std::vector<std::uint32_t>& ids;
+    const std::vector<std::uint32_t>& vertices;
+    ~Restore() {
+      for (const std::uint32_t x : vertices) ids[x] = none;
+    }
+  } restore{local_id, vertices};
+  const auto local = [&](std::uint32_t x) { return local_id[x]; };
+  if (local(u) == none && local(w) == none) return false;
+  struct Arc { std::uint32_t to, cap, rev; };
+  const std::uint32_t K = static_cast<std::uint32_t>(vertices.size()), S = 2 * K, T = 2 * K + 1;
+  std::vector<std::vector<Arc>> g(2 * K + 2);
+  const auto arc = [&](std::uint32_t x, std::uint32_t y) {
+    g[x].push_back({y, 1, static_cast<std::uint32_t>(g[y].size())});
+    g[y].push_back({x, 0, static_cast<std::uint32_t>(g[x].size() - 1)});
+  };
+  for (std::uint32_t k = 0; k < K; ++k) {
+    arc(2 * k, 2 * k + 1);  // in -> out: each vertex on one path at most
+    for (std::uint32_t j = start[vertices[k]]; j < start[vertices[k] + 1]; ++j)
+      if (usable(adj[j], vertices[k])) arc(2 * k + 1, 2 * local(other(adj[j], vertices[k])));
+  }
+  arc(S, 2 * local(a));
+  if (b != a) arc(S, 2 * local(b));
+  for (const std::uint32_t x : {u, w})
+    if (local(x) != none) arc(2 * local(x) + 1, T);
+  int flow = 0;
+  for (; flow < 2; ++flow) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> via(g.size(), {none, none});  // (node, arc)
+    std::vector<std::uint32_t> queue = {S};
+    via[S] = {S, none};
+    for (std::size_t k = 0; k < queue.size() && via[T].first == none; ++k)
+      for (std::uint32_t i = 0; i < g[queue[k]].size(); ++i) {
+        const Arc& c = g[queue[k]][i];
+        if (c.cap == 0 || via[c.to].first != none) continue;
+        via[c.to] = {queue[k], i};
+        queue.push_back(c.to);
+      }
+    if (via[T].first == none) break;
+    for (std::uint32_t x = T; x != S; x = via[x].first) {
+      Arc& c = g[via[x].first][via[x].second];
+      --c.cap;
+      ++g[x][c.rev].cap;
+    }
+  }
+  return flow == 2;
 }
 
 }  // namespace constrained_verify_detail
@@ -284,8 +361,14 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
       }
     }
     // A marked edge at an input vertex off its segment: on the path found for a segment.
+    std::vector<std::uint32_t> local_id(deferred.empty() ? 0 : N, none);
+    // Not on it (the path found has the fewest foreign marks, s's own pieces may take more):
+    // on some simple path between s's ends over edges marked s or smaller, the ones s's pieces
+    // can lie on.
     for (std::uint32_t e : deferred)
-      if (!on_path[e])
+      if (!on_path[e] && !on_simple_path(r.vertex_of[segments[seg[e]].a], r.vertex_of[segments[seg[e]].b], tri[e],
+                                         tri[next(e)], start, adj, tri, local_id,
+                                         [&](std::uint32_t f) { return seg[f] != none && seg[f] <= seg[e]; }))
         report.add(K::bad_segment_mark, "half-edge " + num(e) + " (" + num(tri[e]) + ", " + num(tri[next(e)]) +
                                             ") does not lie on segment " + num(seg[e]) + " nor on the path of its pieces");
   }
