@@ -15,7 +15,6 @@
 #include <cstdint>
 #include <cmath>
 #include <deque>
-#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -301,19 +300,18 @@ class ConstrainedMesh {
       split_failure(s, t, "splitting them where they cross does not settle (rounded crossing points keep creating crossings)");
     }
     const Point2 x = rounded_crossing(p_[a], p_[b], p_[p], p_[q]);
-    // Near-concurrent segments: a crossing within a few ulps, at the scale of the four ends, of
-    // an end of either piece that an earlier split made is snapped to it (the nearest such);
-    // otherwise each split would make a new crossing a rounding error away, and so on (at the
-    // scale of the ends, not of X: near a subnormal coordinate the crossings would creep
-    // outwards by factors, one ulp of X at a time).
+    // Near-concurrent segments: a crossing within a few ulps of an end of either piece that an
+    // earlier split made is snapped to it (the nearest such); otherwise each split would make a
+    // new crossing a rounding error away, and so on. Ulps of the larger coordinate of the two
+    // points, not of each coordinate: next to y = 4 a subnormal x is off by rounding errors of
+    // 4's size, and with per-coordinate ulps the crossings crept outwards by factors.
     std::uint32_t v = none;
     {
-      const double tolerance = snap_tolerance({p_[a], p_[b], p_[p], p_[q]});
       double best = HUGE_VAL;
       for (const std::uint32_t c : {a, b, p, q}) {
         if (c < input_count_) continue;
         const double d = std::max(std::fabs(p_[c].x - x.x), std::fabs(p_[c].y - x.y));
-        if (d <= tolerance && d < best) {
+        if (d <= snap_distance(p_[c], x) && d < best) {
           best = d;
           v = c;
         }
@@ -341,12 +339,10 @@ class ConstrainedMesh {
     return v;
   }
 
-  /// Four ulps of the largest coordinate of `ends` (in magnitude): how far rounding the
-  /// crossing of two pieces between these ends may move it, with room for the ends' own
-  /// rounding when they were made by earlier splits.
-  static double snap_tolerance(std::initializer_list<Point2> ends) {
-    double largest = 0;
-    for (const Point2& e : ends) largest = std::max({largest, std::fabs(e.x), std::fabs(e.y)});
+  /// Four ulps of the largest coordinate (in magnitude) of u and x: how far rounding may move
+  /// a crossing point near them, with room for u's own rounding when an earlier split made it.
+  static double snap_distance(const Point2& u, const Point2& x) {
+    const double largest = std::max({std::fabs(u.x), std::fabs(u.y), std::fabs(x.x), std::fabs(x.y)});
     const double above = std::nextafter(largest, HUGE_VAL);
     return 4 * (std::isfinite(above) ? above - largest : largest - std::nextafter(largest, 0.0));
   }
