@@ -323,8 +323,9 @@ TEST(Constrained, SplitPieceThroughAnInputVertexOffTheSegment) {
 // Each crossing rounds onto y = 4 just beyond the ends, the pieces through it cross again a
 // little further out, and so on: with a snap distance of two ulps of the crossing's own
 // (subnormal) coordinates the crossings crept outwards by factors of ~1.6 for thousands of
-// splits. The snap distance is now four ulps of the larger coordinate (4 here), so the pieces
-// meet at the first split vertex: no more vertices than crossing pairs.
+// splits. A split vertex within four ulps of its larger coordinate (4 here) of the other
+// piece's line is now the crossing, so the pieces meet there: no more vertices than crossing
+// pairs.
 TEST(Constrained, SplitNearSubnormalEndsSettles) {
   const double dm = std::numeric_limits<double>::denorm_min();
   const std::vector<Point2> p = {{0x1.ffffffffffffbp+1, 0x1.0000000000005p+1}, {6 * dm, 4},

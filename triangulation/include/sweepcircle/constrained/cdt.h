@@ -300,18 +300,21 @@ class ConstrainedMesh {
       split_failure(s, t, "splitting them where they cross does not settle (rounded crossing points keep creating crossings)");
     }
     const Point2 x = rounded_crossing(p_[a], p_[b], p_[p], p_[q]);
-    // Near-concurrent segments: a crossing within a few ulps of an end of either piece that an
-    // earlier split made is snapped to it (the nearest such); otherwise each split would make a
-    // new crossing a rounding error away, and so on. Ulps of the larger coordinate of the two
-    // points, not of each coordinate: next to y = 4 a subnormal x is off by rounding errors of
-    // 4's size, and with per-coordinate ulps the crossings crept outwards by factors.
+    // Near-concurrent segments: an end c of either piece that an earlier split made, within a
+    // rounding error (four ulps of the larger coordinate of c and X) of the other piece's line
+    // and beside that piece, is taken as the crossing instead of X: the other piece then bends
+    // at c by at most that error. Otherwise each rounding would make a new crossing a rounding
+    // error off the lines, and nearly parallel pieces cross again arbitrarily far along them:
+    // the crossings crept outwards by factors of ~1.25-1.6 for thousands of splits.
     std::uint32_t v = none;
     {
       double best = HUGE_VAL;
       for (const std::uint32_t c : {a, b, p, q}) {
         if (c < input_count_) continue;
+        const bool on_s = c == a || c == b;
+        if (!within_rounding_of(p_[c], on_s ? p_[p] : p_[a], on_s ? p_[q] : p_[b], snap_distance(p_[c], x))) continue;
         const double d = std::max(std::fabs(p_[c].x - x.x), std::fabs(p_[c].y - x.y));
-        if (d <= snap_distance(p_[c], x) && d < best) {
+        if (d < best) {
           best = d;
           v = c;
         }
@@ -337,6 +340,18 @@ class ConstrainedMesh {
     if (v != a) insert(a, v, s, segments);
     --split_depth_;
     return v;
+  }
+
+  /// Whether c is within `tolerance` of the line u-w and strictly beside the segment u-w (its
+  /// projection between u and w), exactly.
+  static bool within_rounding_of(const Point2& c, const Point2& u, const Point2& w, double tolerance) {
+    using Q = DefaultExactRational;
+    const auto ex = [](double v) { return detail::exact_rational<Q>(v); };
+    const Q dx = ex(w.x) - ex(u.x), dy = ex(w.y) - ex(u.y), cx = ex(c.x) - ex(u.x), cy = ex(c.y) - ex(u.y);
+    const Q along = dx * cx + dy * cy, length2 = dx * dx + dy * dy;
+    if (along <= 0 || along >= length2) return false;
+    const Q cross = dx * cy - dy * cx, t = ex(tolerance);
+    return cross * cross <= t * t * length2;  // distance^2 = cross^2 / length^2
   }
 
   /// Four ulps of the largest coordinate (in magnitude) of u and x: how far rounding may move
