@@ -341,6 +341,32 @@ TEST(Constrained, SplitNearSubnormalEndsSettles) {
   EXPECT_LE(r.vertices.size(), p.size() + s.size() * (s.size() - 1) / 2);
 }
 
+// A second cascade (a libFuzzer timeout): nearly parallel pieces near y = 0 between ends a
+// few subnormals off it crossed again further along the line after each split, x creeping
+// outwards by a factor ~1.25 (3,537 vertices for 20 points). The split vertex at the end of one
+// piece lies within a rounding error of the other piece's line: it is the crossing.
+TEST(Constrained, SplitNearlyParallelPiecesNearSubnormalsSettle) {
+  const double dm = std::numeric_limits<double>::denorm_min();
+  const std::vector<Point2> p = {{0x1.8000000000006p+2, -6 * dm}, {0x1.8000000000006p+1, 0x1.0000000000005p+1},
+                                 {0x1.3fffffffffffcp+2, 0x1.4000000000004p+2}, {0x1.7ffffffffffffp+2, 0x1.8000000000002p+2},
+                                 {0x1.0000000000003p+1, 0x1.8000000000003p+1}, {0x1.4000000000002p+2, -6 * dm},
+                                 {0x1.ffffffffffff9p-1, 0x1.7fffffffffffep+1}, {0x1.8000000000002p+1, 0x1.8000000000002p+2},
+                                 {0x1.7fffffffffff9p+1, 0x1.7fffffffffffap+2}, {0x1.8000000000000p+2, 0},
+                                 {0, 0}, {5 * dm, -2 * dm},
+                                 {0x1.7fffffffffffap+2, -4 * dm}, {0x1.7fffffffffffep+1, 0x1.ffffffffffffcp+0},
+                                 {0x1.8000000000003p+2, 6 * dm}, {-2 * dm, 0},
+                                 {0x1.8000000000006p+2, 0x1.ffffffffffffbp+1}, {0x1.0000000000006p+1, 0x1.0000000000002p+2},
+                                 {0x1.0000000000005p+0, 0x1p+2}, {0, 0}};
+  const std::vector<Segment> s = {{0, 13}, {8, 9}, {4, 11}, {5, 19}, {12, 10}, {9, 1}, {12, 15}, {19, 10}, {3, 2},
+                                  {18, 5}, {1, 17}, {8, 11}, {19, 2}, {6, 5}, {8, 5}, {5, 13}, {6, 5}};
+  ConstrainedOptions o;
+  o.crossings = sweepcircle::CrossingPolicy::split;
+  std::string failure;
+  const ConstrainedTriangulation r = checked_cdt(p, s, failure, o);
+  ASSERT_EQ(failure, "") << failure;
+  EXPECT_LE(r.vertices.size(), p.size() + s.size() * (s.size() - 1) / 2);
+}
+
 TEST(Constrained, VerifierCatchesAMissingSegment) {
   const std::vector<Point2> p = {{0, 0}, {1, -0.2}, {2, 0}, {1, 0.2}};
   ConstrainedTriangulation r = sweepcircle::triangulate_constrained(p.data(), p.size(), nullptr, 0);
