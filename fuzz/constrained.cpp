@@ -7,9 +7,8 @@
 //   - verify_constrained() rejects the result (the whole convex hull, and Triangle's -p with
 //     the exterior eaten);
 //   - the segments reversed in order and direction give a different triangle set (canonical);
-//   - with SWEEPCIRCLE_FUZZ_SPLIT set, when segments cross, CrossingPolicy::split gives a
-//     result verify_constrained rejects, or throws anything but a SegmentError naming two
-//     segments (a split it cannot do).
+//   - when segments cross, CrossingPolicy::split gives a result verify_constrained rejects,
+//     or throws anything but a SegmentError naming two segments (a split it cannot do).
 //
 // Input: byte 0 the mode, byte 1 the point count (up to 255), byte 2 the segment count; then
 // the points (mode 0: a small lattice, every degeneracy; mode 1: raw IEEE bits; mode 2: a
@@ -62,15 +61,6 @@ std::vector<std::array<double, 6>> triangle_set(const sweepcircle::ConstrainedTr
   }
   std::sort(out.begin(), out.end());
   return out;
-}
-
-/// Whether crossing inputs are also run under CrossingPolicy::split: SWEEPCIRCLE_FUZZ_SPLIT set
-/// (ctest's fuzz_replay_constrained_split replays the corpus so; campaigns by hand). Off in
-/// fuzz/ci.sh's short runs: a split cascade of rounding-induced crossings can run for minutes
-/// before the vertex limit stops it (see fuzz/README.md), which would be a timeout, not a find.
-bool split_checks() {
-  static const bool on = std::getenv("SWEEPCIRCLE_FUZZ_SPLIT") != nullptr;
-  return on;
 }
 
 /// Crossing segments under CrossingPolicy::split: a result verify_constrained accepts (the
@@ -142,7 +132,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const sweepcircle::SegmentCrossingError& e) {
     if (std::find(crossings.begin(), crossings.end(), std::make_pair(e.first(), e.second())) == crossings.end())
       fail("SegmentCrossingError names segments that do not cross");
-    if (split_checks()) check_split(p, s);
+    check_split(p, s);
     return 0;
   } catch (const sweepcircle::InvalidInputError&) {
     if (finite) fail("InvalidInputError for finite input with valid segments");

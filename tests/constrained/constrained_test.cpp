@@ -288,6 +288,39 @@ TEST(Constrained, SplitDuplicateSegmentChangesNothing) {
   }
 }
 
+// Crossing segments split, then the exterior (or every other region) eaten: valid. A piece may
+// bend through an input vertex off its segment, and the segment's chain may be cut where it
+// crossed an eaten region; the verifier still requires such a mark to lie on a simple path of
+// marks between the segment's ends and the domain's boundary (seeds 56 and 119 were rejected
+// when it asked for the whole chain).
+TEST(Constrained, SplitThenEatenVerifies) {
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 400; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_int_distribution<int> u(0, 8);
+    const int n = 6 + static_cast<int>(seed % 20);
+    std::vector<Point2> p(static_cast<std::size_t>(n));
+    for (Point2& q : p) q = {u(rng) / (seed % 3 ? 3.0 : 1.0), u(rng) / (seed % 2 ? 7.0 : 1.0)};
+    std::vector<Segment> s;
+    for (int k = 0; k < 3 + static_cast<int>(seed % 15); ++k)
+      s.push_back({static_cast<std::uint32_t>(rng() % p.size()), static_cast<std::uint32_t>(rng() % p.size())});
+    for (const auto rule : {sweepcircle::DomainRule::remove_exterior, sweepcircle::DomainRule::even_odd}) {
+      ConstrainedOptions o;
+      o.crossings = sweepcircle::CrossingPolicy::split;
+      o.domain = rule;
+      std::string failure;
+      try {
+        checked_cdt(p, s, failure, o);
+      } catch (const sweepcircle::SegmentError&) {
+        continue;  // a split it cannot do (a crossing rounding onto an input point): documented
+      }
+      ASSERT_EQ(failure, "") << "seed " << seed;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 700);
+}
+
 // Two segments meeting near the far end of both (found by the constrained fuzz target): the
 // crossing rounds to (1e300, ~1.14e-300), so the piece from there to (1e300, 0) is vertical
 // and passes exactly through (1e300, 1e-300), the other segment's end, off the first segment's

@@ -15,7 +15,8 @@
 //     (added vertices), a path of marked edges from one end to the other, and every marked edge
 //     at an input vertex off its segment on a simple path between the segment's ends over edges
 //     marked with it or a smaller index (an edge several segments' pieces share carries the
-//     smallest; by Menger's theorem, a flow of two). The pieces bend at rounded crossing
+//     smallest; by Menger's theorem, a flow of two; when triangles were eaten, between any two
+//     of the ends and the domain boundary's vertices). The pieces bend at rounded crossing
 //     points (and at input vertices an earlier, straight piece passed through); how far they
 //     stray from the input line is not checked (see CrossingPolicy::split).
 //  3. Constrained Delaunay: every unmarked interior edge is locally Delaunay (exact in-circle).
@@ -104,13 +105,13 @@ inline bool between(const Point2& a, const Point2& b, const Point2& c) {
   return !lexicographically_less(c, lo) && !lexicographically_less(hi, c);
 }
 
-/// Whether the edge u-w lies on a simple path from a to b whose edges are those keep(e)
-/// accepts (e a half-edge in the adjacency `start`/`adj` of vertices). By Menger's theorem, iff
-/// two vertex-disjoint paths without u-w join {a, b} to {u, w}: a unit-capacity flow of two
-/// (vertices split into in and out, two breadth-first augmentations), over the part of the
-/// graph reachable from a and b.
+/// Whether the edge u-w lies on a simple path between two of the distinct vertices `ends`, over
+/// the edges keep(e) accepts (e a half-edge in the adjacency `start`/`adj` of vertices). By
+/// Menger's theorem, iff two vertex-disjoint paths without u-w join `ends` to {u, w}: a
+/// unit-capacity flow of two (vertices split into in and out, two breadth-first augmentations),
+/// over the part of the graph reachable from `ends`.
 template <class Keep>
-bool on_simple_path(std::uint32_t a, std::uint32_t b, std::uint32_t u, std::uint32_t w,
+bool on_simple_path(const std::vector<std::uint32_t>& ends, std::uint32_t u, std::uint32_t w,
                     const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& adj,
                     const std::vector<std::uint32_t>& tri, std::vector<std::uint32_t>& local_id, Keep keep) {
   const auto other = [&](std::uint32_t e, std::uint32_t x) { return tri[e] == x ? tri[next(e)] : tri[e]; };
@@ -118,11 +119,15 @@ bool on_simple_path(std::uint32_t a, std::uint32_t b, std::uint32_t u, std::uint
     const std::uint32_t y = other(e, x);
     return keep(e) && !((x == u && y == w) || (x == w && y == u));
   };
-  // Local numbering of the vertices reachable from a and b (local_id: none for every vertex
-  // on entry, restored on return).
-  std::vector<std::uint32_t> vertices = {a};
-  local_id[a] = 0;
-  if (b != a) local_id[b] = 1, vertices.push_back(b);
+  // Local numbering of the vertices reachable from `ends` (local_id: none for every vertex on
+  // entry, restored on return).
+  std::vector<std::uint32_t> vertices;
+  for (const std::uint32_t x : ends)
+    if (local_id[x] == none) {
+      local_id[x] = static_cast<std::uint32_t>(vertices.size());
+      vertices.push_back(x);
+    }
+  const std::size_t sources = vertices.size();
   for (std::size_t k = 0; k < vertices.size(); ++k)
     for (std::uint32_t j = start[vertices[k]]; j < start[vertices[k] + 1]; ++j) {
       if (!usable(adj[j], vertices[k])) continue;
@@ -153,8 +158,7 @@ bool on_simple_path(std::uint32_t a, std::uint32_t b, std::uint32_t u, std::uint
     for (std::uint32_t j = start[vertices[k]]; j < start[vertices[k] + 1]; ++j)
       if (usable(adj[j], vertices[k])) arc(2 * k + 1, 2 * local(other(adj[j], vertices[k])));
   }
-  arc(S, 2 * local(a));
-  if (b != a) arc(S, 2 * local(b));
+  for (std::uint32_t k = 0; k < sources; ++k) arc(S, 2 * k);
   for (const std::uint32_t x : {u, w})
     if (local(x) != none) arc(2 * local(x) + 1, T);
   int flow = 0;
@@ -279,7 +283,7 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
       return v >= n || (orient2d(a, b, p[v]) == Sign::zero && between(a, b, p[v]));
     };
     if (!on(tri[e]) || !on(tri[next(e)])) {
-      if (split && !eaten && T > 0) {
+      if (split && T > 0) {
         deferred.push_back(static_cast<std::uint32_t>(e));
         continue;
       }
@@ -288,7 +292,10 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
     }
   }
   // Coverage: from one end, step along an edge to a vertex of the segment strictly nearer the other.
-  if (!eaten && T > 0) {
+  // (When triangles were eaten, only the deferred marks: a segment's chain may be cut by eaten
+  // regions, so coverage is not checked, but a deferred mark must still be on a simple path
+  // between its segment's ends over the edges left.)
+  if (T > 0 && (!eaten || !deferred.empty())) {
     std::vector<std::uint32_t> start(N + 1, 0), adj;
     for (std::size_t e = 0; e < E; ++e) {
       ++start[tri[e] + 1];
@@ -305,7 +312,7 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
     }
     std::vector<std::uint32_t> stamp(split ? N : 0, none), cost(split ? N : 0), via(split ? N : 0), deque;
     std::vector<bool> on_path(split ? E : 0, false);
-    for (std::size_t s = 0; s < m; ++s) {
+    for (std::size_t s = 0; s < (eaten ? 0 : m); ++s) {
       const std::uint32_t a = r.vertex_of[segments[s].a], b = r.vertex_of[segments[s].b];
       if (a == b) continue;
       if (split) {
@@ -360,17 +367,30 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
         u = step;
       }
     }
-    // A marked edge at an input vertex off its segment: on the path found for a segment.
-    std::vector<std::uint32_t> local_id(deferred.empty() ? 0 : N, none);
-    // Not on it (the path found has the fewest foreign marks, s's own pieces may take more):
-    // on some simple path between s's ends over edges marked s or smaller, the ones s's pieces
-    // can lie on.
-    for (std::uint32_t e : deferred)
-      if (!on_path[e] && !on_simple_path(r.vertex_of[segments[seg[e]].a], r.vertex_of[segments[seg[e]].b], tri[e],
-                                         tri[next(e)], start, adj, tri, local_id,
-                                         [&](std::uint32_t f) { return seg[f] != none && seg[f] <= seg[e]; }))
+    // A marked edge at an input vertex off its segment: on the path found for a segment, or
+    // (the path found has the fewest foreign marks, s's own pieces may take more) on some
+    // simple path between s's ends over edges marked s or smaller, the ones s's pieces can lie
+    // on. When triangles were eaten, s's chain may be cut where it crossed an eaten region
+    // (the cut is at a vertex on the domain's boundary): between any two of s's ends and the
+    // boundary's vertices.
+    std::vector<std::uint32_t> local_id(deferred.empty() ? 0 : N, none), boundary;
+    if (eaten && !deferred.empty()) {
+      std::vector<bool> on_boundary(N, false);
+      for (std::size_t e = 0; e < E; ++e)
+        if (he[e] == none) on_boundary[tri[e]] = on_boundary[tri[next(e)]] = true;
+      for (std::uint32_t v = 0; v < N; ++v)
+        if (on_boundary[v]) boundary.push_back(v);
+    }
+    std::vector<std::uint32_t> ends;
+    for (std::uint32_t e : deferred) {
+      if (on_path[e]) continue;
+      ends.assign({r.vertex_of[segments[seg[e]].a], r.vertex_of[segments[seg[e]].b]});
+      ends.insert(ends.end(), boundary.begin(), boundary.end());
+      if (!on_simple_path(ends, tri[e], tri[next(e)], start, adj, tri, local_id,
+                          [&](std::uint32_t f) { return seg[f] != none && seg[f] <= seg[e]; }))
         report.add(K::bad_segment_mark, "half-edge " + num(e) + " (" + num(tri[e]) + ", " + num(tri[next(e)]) +
                                             ") does not lie on segment " + num(seg[e]) + " nor on the path of its pieces");
+    }
   }
 
   // Layer 3.
