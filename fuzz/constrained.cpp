@@ -7,8 +7,9 @@
 //   - verify_constrained() rejects the result (the whole convex hull, and Triangle's -p with
 //     the exterior eaten);
 //   - the segments reversed in order and direction give a different triangle set (canonical);
-//   - when segments cross, CrossingPolicy::split gives a result verify_constrained rejects,
-//     or throws anything but a SegmentError naming two segments (a split it cannot do).
+//   - when segments cross, CrossingPolicy::split gives a result verify_constrained rejects
+//     (the whole convex hull, and the exterior eaten), or throws anything but a SegmentError
+//     naming two segments (a split it cannot do).
 //
 // Input: byte 0 the mode, byte 1 the point count (up to 255), byte 2 the segment count; then
 // the points (mode 0: a small lattice, every degeneracy; mode 1: raw IEEE bits; mode 2: a
@@ -84,6 +85,15 @@ void check_split(const std::vector<Point2>& p, const std::vector<Segment>& s) {
   if (!v.ok()) {
     std::fprintf(stderr, "%s", v.summary().c_str());
     fail("split: verify_constrained rejects the result");
+  }
+  // The same splits (the same order) with the exterior eaten: only triangles go.
+  o.domain = sweepcircle::DomainRule::remove_exterior;
+  const auto eaten = sweepcircle::triangulate_constrained(p.data(), p.size(), s.data(), s.size(), o);
+  if (eaten.vertices != r.vertices) fail("split: eating the exterior changed the vertices");
+  const auto w = sweepcircle::verify_constrained(eaten, s.data(), s.size(), o);
+  if (!w.ok()) {
+    std::fprintf(stderr, "%s", w.summary().c_str());
+    fail("split: verify_constrained rejects the exterior-eaten result");
   }
 }
 
