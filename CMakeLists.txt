@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
 project(sweepcircle VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Exact geometric predicates and a fast robust sweep-circle Delaunay triangulation")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Benchmarks (Google Benchmark and the paper-reproduction program); each part in its folder.
 find_package(benchmark REQUIRED)
 foreach(part kernel triangulation paper outlines constrained)

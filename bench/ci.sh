@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # CI smoke stage of the benchmarks (called by scripts/run-tests.sh): builds the bench targets in
 # build/ci if needed and runs their quick subsets. Asserts nothing about time; fails when a
 # program crashes, a run of a robust algorithm fails or does not verify, or a plot is missing.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The paper reproduction, one command: installs what is missing, builds sweepcircle_paper (and the
 # Google Benchmark program), runs every section of the paper's Section 4 and draws the plots.
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sweepcircle::c -- the C API: a C99 header and a small compiled library (C++ inside) that
 # C programs link, and Fortran programs through the iso_c_binding module in fortran/.
 if(NOT EXISTS "${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle/triangulation.h")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The project's dependencies, found in one place.
 #   Boost (headers: Multiprecision)  required by sweepcircle::kernel
 #   GMP                              optional backend of Boost.Multiprecision (faster big numbers)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # `cmake --install`: headers, the sweepcircle::c library, the CMake package
 # (lib/cmake/sweepcircle: sweepcircleConfig.cmake, ...ConfigVersion.cmake, ...Targets.cmake)
 # and a pkg-config file (lib/pkgconfig/sweepcircle.pc).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Warning flags for the project's own targets (never forced on a host project).
 add_library(sweepcircle_warnings INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

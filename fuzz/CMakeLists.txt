@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fuzz targets (see fuzz/README.md).
 #   SWEEPCIRCLE_FUZZ=ON (clang): real fuzzers, linked with the engine (libFuzzer by default).
 #   otherwise (any compiler, ordinary test builds): each target linked with replay_main.cpp and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Configures and builds the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined).
 # Usage: fuzz/build.sh [BUILD_DIR]   (default build/fuzz; CXX defaults to clang++-14)
 set -euo pipefail

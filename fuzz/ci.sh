@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # CI stage of the fuzzers (run by scripts/run-tests.sh after the ctest stages, which already
 # replayed the corpora in the g++ builds):
 #   1. build the libFuzzer targets with clang (fuzz/build.sh, build/fuzz);

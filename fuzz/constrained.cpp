@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: triangulate_constrained() on hostile planar straight-line graphs.
 //
 // Aborts (printing the input in hex) when

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Line coverage of kernel/ and triangulation/ (and tools/io) reached by replaying the checked-in
 # corpora and crashers through every fuzz target (no fuzzing: exactly what ctest replays).
 # Usage: fuzz/coverage.sh [BUILD_DIR]      (default build/fuzz-coverage; clang++-14, llvm-cov-14)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle fuzzing: turns fuzzer bytes into predicate inputs, and reports kernel mismatches.
 //
 // Input layout: byte 0 chooses the mode (byte % mode_count), the rest feeds that mode. A

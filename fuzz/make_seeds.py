@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes the seed corpora fuzz/corpus/<target>/seed-*: the hard cases of the kernel tests as
 fuzzer inputs. Deterministic; rerun after changing fuzz_input.h's format, then commit.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: AdaptiveKernel::orient3d must give the exact sign (fuzz::ReferenceKernel,
 // fuzz_input.h) on every finite input. Decoding modes: fuzz_input.h.
 #include "fuzz_input.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the command-line tool's readers (sweepcircle::io::parse_node / parse_text /
 // parse_bin / parse_ele, and Triangle's .poly and a .node with attributes and markers:
 // parse_poly / parse_node_vertices). Any bytes must give a result or FileError -- never a crash,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Replay driver for builds without a fuzzing engine: runs every file of the given files and
 // directories (recursively) through LLVMFuzzerTestOneInput, so ctest replays the corpus. A
 // target reports a failure by aborting, which fails the test.

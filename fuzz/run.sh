@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Runs a fuzzing campaign; with --merge folds its results back into the repository.
 # Usage: fuzz/run.sh [--merge] TARGET|all SECONDS [JOBS]
 #   --merge  afterwards merge the new inputs that add coverage into fuzz/corpus/<target>/

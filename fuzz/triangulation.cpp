@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: triangulate() on hostile point sets.
 //
 // Aborts (printing the points in hex) when

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: slow inputs as a bug class. triangulate() (Algorithm::automatic) on outline-like
 // point sets -- nodes along polylines of axis-parallel and sloped segments, rectangles and
 // circles, at any scale -- must do work (predicate evaluations and search steps, counted by

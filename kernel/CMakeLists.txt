@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sweepcircle::kernel -- header-only exact predicates.
 add_library(sweepcircle_kernel INTERFACE)
 add_library(sweepcircle::kernel ALIAS sweepcircle_kernel)

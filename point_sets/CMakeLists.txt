@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sweepcircle_point_sets -- the paper's distributions and the degenerate families, shared by the
 # command-line generator, the tests, the benchmarks and the fuzzers (internal, not installed).
 add_library(sweepcircle_point_sets INTERFACE)

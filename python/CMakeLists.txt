@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The Python package `sweepcircle` (pybind11 extension + pure-Python front), its install rules
 # and its pytest suite under ctest.
 #

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The main job, from a fresh Debian 12 machine: installs what is missing (scripts/setup.sh),
 # builds the sweepcircle program (Release) into build/main, generates 1M uniform points,
 # triangulates them and verifies the result exactly, prints the paper's statistics, and draws a

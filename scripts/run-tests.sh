@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # All tests, from a fresh Debian 12 machine: installs what is missing, builds with -Werror,
 # runs ctest; then builds again under AddressSanitizer + UndefinedBehaviorSanitizer and runs
 # ctest again; then the thread tests under ThreadSanitizer; then the extra stages (fuzzing,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages sweepcircle needs, when they are missing. Idempotent.
 # Usage: scripts/setup.sh [extra-package ...]
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The test suite: GoogleTest + RapidCheck under ctest.
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
@@ -21,7 +22,7 @@ function(sweepcircle_add_test name)
 endfunction()
 
 add_subdirectory(kernel)
-foreach(part triangulation tools packaging threads constrained refinement)
+foreach(part triangulation tools packaging threads constrained refinement licence)
   add_subdirectory(${part})  # a missing part is a configure error, not a silent gap
 endforeach()
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The sweepcircle command-line program and its readers/writers.
 
 # sweepcircle_io: readers and writers of .node/.ele/text/bin points and OFF/OBJ/VTK/SVG meshes.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sweepcircle::triangulation -- the sweep-circle Delaunay triangulation, templated over the kernel.
 add_library(sweepcircle_triangulation INTERFACE)
 add_library(sweepcircle::triangulation ALIAS sweepcircle_triangulation)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sweepcircle_bench_constrained -- triangulate_constrained beside CGAL's constrained Delaunay
 # triangulation on the same input, one process (see the source's header for the inputs).
 # Optionally beside artem-ogre/CDT too (MPL-2.0, header-only; for comparison only, never part of

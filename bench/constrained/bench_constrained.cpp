@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle_bench_constrained -- triangulate_constrained against CGAL's
 // Constrained_Delaunay_triangulation_2<Epick, Exact_predicates_tag> (points by range insertion,
 // then insert_constraints, its fastest path) and, when built with SWEEPCIRCLE_CDT_INCLUDE_DIR,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # bench_predicates: ns per call of every predicate for each kernel, with CGAL Epick alongside
 # when CGAL is found. Run: bench/kernel/run.sh (see bench/results/kernel.md).
 add_executable(bench_predicates bench_predicates.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // CGAL Epick's predicates (CGAL::orientation, CGAL::side_of_oriented_circle, ...) on the same
 // inputs as bench_predicates.cpp, points converted to Epick's point types once, up front.
 // Its own translation unit: CGAL compiles with -frounding-math, which must not affect ours.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Inputs of the predicate benchmarks, shared by the sweepcircle and the CGAL translation units
 // (the CGAL one is compiled with CGAL's -frounding-math, which must not touch ours).
 // Deterministic: every run and every kernel sees the same points.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ns per call of each predicate for FloatKernel (the plain double determinant), AdaptiveKernel,
 // ExactKernel<> (fixed-width integers) and ExactKernel<mpq_rational>; CGAL Epick's run in the
 // same process (bench_cgal.cpp).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Predicate benchmark: builds bench_predicates in build/bench-kernel, runs it with repetitions
 # and prints the median ns/call table with the target ratios (bench/results/kernel.md).
 # Usage: bench/kernel/run.sh [build-dir] [repetitions]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Median ns/call table (and the issue's target ratios) from bench_predicates' JSON output."""
 import json, sys, statistics, collections
 

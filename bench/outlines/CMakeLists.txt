@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sweepcircle_bench_outlines -- outline and pole-less families beside CGAL (needs CGAL).
 if(NOT CGAL_FOUND)
   message(STATUS "sweepcircle: bench/outlines needs CGAL; off")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle_bench_outlines: the inputs that defeat a sweep's order -- outline data (CAD/FEM/GIS
 // boundaries) and the sets without a usable pole -- beside CGAL, in one process.
 //

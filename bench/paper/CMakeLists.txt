@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sweepcircle_paper -- reproduces the paper's Section 4 (Tables 1-8, Figures 11-13, growth, peak
 # memory) on this machine, side by side with CGAL. Run through bench/run.sh.
 if(NOT CGAL_FOUND)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle_paper: a description of the machine and the build, for the results file.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle_paper: one measured run, executed in a fresh child process so that peak memory
 // (getrusage ru_maxrss, /proc VmHWM) belongs to that configuration alone.
 //

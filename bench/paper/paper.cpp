@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle_paper: reproduces Section 4 of Biniaz & Dastghaibyfard (2011) on this machine, side
 // by side with CGAL's Delaunay_triangulation_2<Epick>, and writes markdown tables and gnuplot data.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The plots of bench/results/, drawn from the data files sweepcircle_paper writes.
 # Usage: gnuplot -e "dir='bench/results'" bench/paper/plots.gp
 # Each plot is skipped when its data file is absent (a run of only some sections).

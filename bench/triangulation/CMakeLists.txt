@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sweepcircle_bench_triangulation -- Google Benchmark: sweepcircle (AdaptiveKernel) against CGAL's
 # Delaunay_triangulation_2<Epick> (range insertion) on the same points, ns/point and the ratio.
 set(_inc "${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle")

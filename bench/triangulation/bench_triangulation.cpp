@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle_bench_triangulation: sweepcircle::triangulate<AdaptiveKernel> against CGAL's
 // Delaunay_triangulation_2<Epick> with range insertion (which spatially sorts), on the same
 // points in one run, registered in pairs so they run one after the other.

@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! sweepcircle: Fortran bindings of the C API (<sweepcircle/sweepcircle.h>) through iso_c_binding.
 !
 ! Compile this file into your program (a .mod file is compiler-specific, so it ships as source;

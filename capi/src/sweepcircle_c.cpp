@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the C API (see <sweepcircle/sweepcircle.h>). A thin shell over the C++ library:
 // copy in, call, translate every exception into a status code, hand out the result's arrays.
 #include <sweepcircle/sweepcircle.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the C API of the constrained triangulation (see
 // <sweepcircle/sweepcircle_constrained.h>): copy in, call, every exception a status code.
 #include <sweepcircle/sweepcircle_constrained.h>

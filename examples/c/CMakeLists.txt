@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Uses an installed sweepcircle: cmake -S . -B build -DCMAKE_PREFIX_PATH=/where/it/is/installed
 cmake_minimum_required(VERSION 3.16)
 # C only: sweepcircle::c brings the C++ runtime it needs as a usage requirement.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Triangulates the same small mesh as the C++ and Fortran examples through the C API, prints
  * it and checks it with the exact verifier; then shows the error report for a NaN input. */
 #include <math.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Uses an installed sweepcircle: cmake -S . -B build -DCMAKE_PREFIX_PATH=/where/it/is/installed
 cmake_minimum_required(VERSION 3.16)
 project(sweepcircle_example_cpp LANGUAGES CXX)

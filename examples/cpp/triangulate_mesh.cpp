@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Triangulates a small mesh (a 3 x 3 grid -- cocircular on purpose -- two inner points and one
 // duplicate), prints it and checks it with the exact verifier.
 #include <cstdio>

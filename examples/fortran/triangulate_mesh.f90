@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! Triangulates the same small mesh as the C++ and C examples with the module's Fortran layer
 ! (native arrays, default-kind integers, 1-based numbers), prints it and checks it with the
 ! exact verifier. The printout numbers points and triangles from 0, so that it matches the C and

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Triangulate a degenerate point set with sweepcircle, verify it exactly, and plot it.
 
 The points: a 9 x 9 grid (every square's four corners are cocircular), 24 points exactly on a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # OSS-Fuzz project image: the base builder, the build dependencies, the sources, build.sh.
 FROM gcr.io/oss-fuzz-base/base-builder
 

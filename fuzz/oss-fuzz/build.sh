@@ -1,4 +1,5 @@
 #!/bin/bash -eu
+# SPDX-License-Identifier: MIT
 # OSS-Fuzz build script (https://google.github.io/oss-fuzz/getting-started/new-project-guide/):
 # builds every sweepcircle fuzz target with $CXX $CXXFLAGS, links $LIB_FUZZING_ENGINE, and puts
 # into $OUT: the targets, <target>_seed_corpus.zip (corpus + crashers) and <target>.dict.

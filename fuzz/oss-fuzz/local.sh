@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds the fuzz targets as OSS-Fuzz does (its compiler flags for SANITIZER and ENGINE, exactly
 # as the base-builder image sets them; fuzz/oss-fuzz/build.sh), then replays every target's seed
 # zip through the built target. Exit 1 when a build fails or an input crashes, leaks or times out.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # >>> SET BEFORE SUBMITTING: homepage, main_repo (the repository the Dockerfile's
 # >>> SWEEPCIRCLE_REPOSITORY clones) and primary_contact are placeholders.
 homepage: "https://github.com/REPLACE-WITH-OWNER/sweepcircle"

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Speed of the Python package (a benchmark, not a test):
 
 1. triangulate() vs scipy.spatial.Delaunay on N uniform points (default 1,000,000), in one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The C++ baseline of python/bench/benchmark.py: sweepcircle::orient2d over N triples read
 // from a raw float64 file (ax ay bx by cx cy per triple... stored as three (N, 2) arrays one
 // after another), signs written to an int8 array, as the vectorised Python call does.

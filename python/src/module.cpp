@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle._sweepcircle: the compiled half of the Python package (the Python half,
 // sweepcircle/__init__.py, checks and converts the arguments and documents the API).
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """sweepcircle: exact geometric predicates and a robust, canonical Delaunay triangulation.
 
     tri = sweepcircle.triangulate(points)        # (n, 2) array-like of finite floats

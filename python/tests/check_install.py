@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Packaging check: `cmake --install BUILD --prefix TMP --component sweepcircle_python`, then
 import the package from TMP/SITEDIR in an isolated interpreter (no PYTHONPATH, no build tree),
 triangulate and verify with it, and run the example script (examples/python) with it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """ctest's view of pytest is its exit status: check that a failing test and an empty
 collection both give a non-zero one, and a skipped test (see conftest.py) too."""
 import pathlib

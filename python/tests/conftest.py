@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Shared helpers of the sweepcircle Python tests (run by ctest: PYTHONPATH is the build tree's
 python/ folder and SWEEPCIRCLE_FIXTURES the shared fixtures folder)."""
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """triangulate_constrained(): domains (holes, exterior rules), segments as edges, crossings,
 regions, canonical order independence, outputs and ownership, bad input."""
 import gc

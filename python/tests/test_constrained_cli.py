@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """triangulate_constrained() against the C++ program: the same planar straight-line graph as a
 Triangle .poly file through `sweepcircle triangulate X.poly` (SWEEPCIRCLE_CLI, set by ctest)
 must give the same triangles, attributes and added vertices as the Python binding."""

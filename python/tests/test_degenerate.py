@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Degenerate inputs: grids, cocircular points, duplicates, collinear points and the shared
 fixtures verify exactly and give the same triangles whatever the input order; scipy's output
 on the same inputs depends on the order."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Bad input to triangulate() raises ValueError naming what and where; nothing crashes."""
 import numpy as np
 import pytest

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Ownership and leaks: the C++ results live exactly as long as a view of them, reference
 counts of the inputs are unchanged, and a loop allocates nothing that stays (tracemalloc)."""
 import gc

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The vectorised predicates against an exact oracle: Python's fractions.Fraction."""
 import math
 from fractions import Fraction

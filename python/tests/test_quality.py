@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """triangulate_constrained() with a quality mesh (min_angle, max_area, region_areas, max_steiner,
 protect_boundary): the C++ refine() on the constrained triangulation. Each result is checked by
 the exact verifier and, independently here, by its angles and areas."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """triangulate(): outputs, conventions, ownership, kernels and algorithms, scipy as an oracle."""
 import numpy as np
 import pytest

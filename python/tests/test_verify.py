@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """verify(points, triangles): exact checks of any triangulation, saying what is wrong and where."""
 import numpy as np
 import pytest

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The C API of the constrained triangulation (<sweepcircle/sweepcircle_constrained.h>): a
 // domain with a hole through C, checked by the C verifier and against the C++ result; errors
 // as status codes naming the segments; a caller's edit caught by sweepcircle_verify_constrained.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Differential test against CGAL's Constrained_Delaunay_triangulation_2<Epick,
 // Exact_predicates_tag>: on random inputs without cocircular ties (uniform random doubles) and
 // non-crossing segments, the same triangles.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The constrained inputs of artem-ogre/CDT's test suite (../shared/fixtures/cdt-poly, .poly):
 // each triangulates to a valid constrained Delaunay triangulation, in the file's order and with
 // points and segments shuffled and segments reversed (the same triangles); where segments cross

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The .poly reader (tools/io/poly.h) and `sweepcircle triangulate DOMAIN.poly`: Triangle's
 // format read field by field (markers, holes, regions, first index 0 or 1, vertices in the .node
 // beside it), one-line FILE:LINE errors, and the program's -p result checked against the

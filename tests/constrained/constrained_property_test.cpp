@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // RapidCheck properties of triangulate_constrained, each result checked by verify_constrained:
 // on lattice sets (duplicates, collinear runs, cocircular sets, points on segments, overlaps)
 // with random non-crossing segments: the same triangles for every order of points and segments

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Test support for the constrained triangulation: an independent exact crossing oracle, random
 // non-crossing segment sets, and triangulate_constrained + verify_constrained in one call.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // triangulate_constrained on small hand-made inputs, each checked by verify_constrained and by
 // what the input forces (an edge present, a triangle eaten, an error naming both segments).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every exact kernel gives the oracle's sign (ExactKernel<mpq_rational>, or cpp_rational without
 // GMP) on every predicate, over the input families that break naive floating point: random boxes
 // of many scales, raw bit patterns over the whole finite range, and near-degenerate constructions.

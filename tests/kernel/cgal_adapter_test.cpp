@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // CgalKernel<Epick> models the concept, is exact, and maps CGAL's orientation conventions onto
 // Shewchuk's (CGAL's orientation(p,q,r,s) and side_of_oriented_sphere have the opposite sign).
 #include <gtest/gtest.h>

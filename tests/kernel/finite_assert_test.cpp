@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The predicates' precondition (finite coordinates) is checked by an assertion at every entry
 // point in debug builds. This executable is compiled with NDEBUG undefined whatever the build
 // type (tests/kernel/CMakeLists.txt), and on its own, so the other tests keep release asserts.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The allocation-free exact stage: FixedInteger arithmetic against Boost's cpp_int, the width
 // bound of exact_integer at the extremes of the exponent range, and ExactKernel<> (and
 // AdaptiveKernel, whose last stage it is) against the rational oracle on calls that mix

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Issue 16 point 3: out of memory inside a predicate must not kill the process. The exact stage
 // allocates nothing, so the predicates give the right sign with every allocation failing, and
 // the C API on input that reaches that stage returns SWEEPCIRCLE_OUT_OF_MEMORY or the right

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shared helpers of the kernel tests: input families (random, raw bit patterns, near-degenerate)
 // and the check that a kernel agrees with the exact oracle on every predicate.
 #pragma once

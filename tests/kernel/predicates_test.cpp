@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Smoke tests of the kernel skeleton: sign conventions pinned once, exactness on a few inputs.
 #include <gtest/gtest.h>
 

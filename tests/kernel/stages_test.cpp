@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The adaptive ladder: every stage of every predicate is reached (asserted through Counting), the
 // expansion arithmetic is exact, and safe_exponent_range's window is what its proof needs.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Unit tests of the C API (sweepcircle::c). The packaging itself (install, find_package,
 # add_subdirectory, FetchContent, pkg-config) is tested by ci.sh, which builds whole projects.
 if(NOT TARGET sweepcircle_c)

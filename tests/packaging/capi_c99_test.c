@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The C API from strict C99 (-std=c99 -Wall -Wextra -Wpedantic -Werror): the header compiles as
  * C, the library links into a C program, and the basic contract holds. Exit status 0 = pass. */
 #include <math.h>

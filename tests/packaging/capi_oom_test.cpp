@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The C API under memory exhaustion: the k-th allocation inside a call fails, for every k until
 // the call needs no more. Each call must return SWEEPCIRCLE_OUT_OF_MEMORY (or succeed), leave the
 // output empty, and leak nothing (the sanitizer build runs this with leak detection).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The C API (<sweepcircle/sweepcircle.h>): status codes and messages for bad input, empty and
 // collinear input, and that what it hands out is exactly the C++ triangulation, verified.
 #include <sweepcircle/sweepcircle.h>

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Packaging CI (run by scripts/run-tests.sh): install sweepcircle into a temporary prefix and
 # build and run the C++, C and Fortran examples against the installed package only (the C and
 # Fortran ones are C-only and Fortran-only CMake projects); then the pkg-config file (C, C++,

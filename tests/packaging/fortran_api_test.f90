@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! The Fortran layer of the sweepcircle module: native arrays, default-kind integers, 1-based
 ! numbers in the mesh and in every message. Exit status 0 = pass.
 program fortran_api_test

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Quality mesh generation tests (issue 11): refine() on the constrained triangulation.
 sweepcircle_add_test(refinement_test SOURCES refinement_test.cpp
   LIBS sweepcircle::triangulation sweepcircle_point_sets)

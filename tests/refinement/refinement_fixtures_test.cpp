@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // refine() on the constrained inputs of artem-ogre/CDT's test suite (../shared/fixtures/cdt-poly,
 // read with the .poly reader of the tools): crossing segments split (CrossingPolicy::split),
 // the whole hull and Triangle's -p domain (with the file's holes), 25 and 30 degrees: valid,

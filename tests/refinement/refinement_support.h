@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Test support for refine(): triangulate_constrained + refine + every check in one call.
 //  * verify_constrained (exact): a CDT of its vertices and subsegments;
 //  * check_quality: every triangle meets the bounds or is reported;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // refine(): every result is a valid CDT (verify_constrained), meets the angle and area bounds
 // except the triangles it reports (check_quality), and conforms to every input segment; it
 // terminates on squares, plates with holes, tiny input angles, fans, long thin domains and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Compiled with -Wall -Wextra -Wpedantic -Werror by ctest (public_headers_compile_cleanly_*):
 // every public header must be warning-free C++17.
 #include <sweepcircle/kernel.h>

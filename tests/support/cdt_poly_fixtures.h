@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The cdt-poly fixtures (../shared/fixtures/cdt-poly, artem-ogre/CDT's test inputs) as
 // GoogleTest parameters: one list of files and one case name per file, shared by every suite
 // that runs over them. SWEEPCIRCLE_FIXTURES_DIR comes from the test's CMake definitions.

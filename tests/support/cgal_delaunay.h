@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Test support: CGAL's Delaunay_triangulation_2<Epick> as plain index arrays (the reference the
 // verifier and the differential tests compare against). Needs CGAL (tests registered with CGAL).
 #pragma once

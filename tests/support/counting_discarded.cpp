@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must not compile (ctest triangulate_counting_by_value_refused): a Counting kernel constructed
 // inside triangulate() would take its counts with it (issue 15, point 5).
 #include <sweepcircle/triangulation.h>

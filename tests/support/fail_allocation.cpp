@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Test support: the replaced global allocation operators of fail_allocation.h.
 #include "fail_allocation.h"
 

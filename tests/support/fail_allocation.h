@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Test support: allocation-failure injection. Replaces the global operator new (and new[], and
 // the nothrow forms) with one that throws std::bad_alloc at a chosen allocation, so a test can
 // make the k-th allocation of a call fail, for every k.

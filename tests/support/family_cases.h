@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Test support: the point-set families of issue 3 as named cases (every distribution, the
 // paper's Table 2 tilts, degenerate sets, tiny/subnormal/huge coordinates, large offsets), and
 // triangles compared by coordinates.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Test support: smaller problem sizes when built with AddressSanitizer (CI runs the suite twice,
 // once in Release and once under ASan+UBSan, which is about 10x slower).
 #pragma once

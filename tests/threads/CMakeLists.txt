@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Thread safety (label threads: CI's ThreadSanitizer stage builds only this and runs
 # ctest -L threads) and the limits/faults of the entry points.
 if(NOT TARGET sweepcircle_c)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Limits and faults of the C++ and C entry points:
 //  - more points than 32-bit half-edge ids can address is refused with an error naming the
 //    limit, before a single point is read (the points here are an unreadable page: any read

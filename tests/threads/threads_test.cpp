@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Thread safety: triangulate(), verify(), the predicates and the C API called concurrently from
 // several threads on shared read-only input. Every thread's results must equal the ones computed
 // beforehand on one thread; CI also runs this under ThreadSanitizer (scripts/run-tests.sh), which

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tests of the sweepcircle program and its readers/writers.
 if(NOT TARGET sweepcircle_io)
   return()  # SWEEPCIRCLE_BUILD_TOOLS=OFF

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // End-to-end tests of the sweepcircle program: the built binary run on files in a temporary
 // directory, checking exit status, standard output/error and the files left behind.
 #include <sys/stat.h>

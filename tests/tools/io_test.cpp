@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Readers and writers of tools/io: what each format accepts, the exact error (file, line,
 // problem) for each kind of bad input, and exact round trips.
 #include <algorithm>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Triangulation tests. One sweepcircle_add_test() per test file.
 sweepcircle_add_test(verify_test SOURCES verify_test.cpp
   LIBS sweepcircle::triangulation sweepcircle_point_sets CGAL)

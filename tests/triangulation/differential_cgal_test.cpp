@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Differential test: triangulate() gives exactly the triangles of CGAL's
 // Delaunay_triangulation_2<Epick> (compared as sets of coordinate triples) on every family,
 // degenerate ones included -- both break cocircular ties by the same symbolic perturbation --

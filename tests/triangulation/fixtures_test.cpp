@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Real inputs that broke other Delaunay codes (/work/shared/fixtures: delaunator's and CDT's
 // test point sets, Triangle .node files): each triangulates to a valid Delaunay triangulation
 // equal to CGAL's, in the file's order and shuffled.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests of the guarantee and of the inputs that used to defeat the sweep (issues 16 and 17):
 //  * the three algorithms (automatic, sweep, incremental) give the same triangles on every
 //    family, on random subsets and on permutations;

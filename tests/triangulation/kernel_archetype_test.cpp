@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Kernel concept says what the triangulations need, and exactness is the kernel's to declare
 // (kernel_concept.h). An archetype kernel with orient2d and incircle and nothing else -- no name,
 // no compare_distance, no 3D predicates -- instantiates triangulate, triangulate_constrained and

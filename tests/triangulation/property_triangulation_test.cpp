@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // RapidCheck properties of triangulate(), each result checked by the exact verifier (which also
 // checks hull and vertex_of): valid on lattice sets full of degeneracies and on sets at any
 // scale; the same triangles for every input order; the same triangles (by index) after exact

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A quick exact self-check of triangulate()'s output for the sweep tests, independent of the
 // sweep's code (it uses only the kernel's exact predicates). The public verifier (verify.h) is
 // run as well by the tests; this check adds the sweep's own contract (hull, vertex_of).

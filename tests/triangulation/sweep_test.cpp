@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests of the sweep-circle triangulation (triangulate()): hand-made cases, every point-set
 // family at a few sizes, input-order independence, every kernel, every basin heuristic and
 // several hash sizes. Every result is checked exactly, by the public verifier and by

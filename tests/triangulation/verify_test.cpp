@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The exact verifier: accepts valid triangulations (hand-made and CGAL-made) and rejects each
 // kind of corruption with the right ViolationKind.
 #include <gtest/gtest.h>

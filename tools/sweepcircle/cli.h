@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sweepcircle program's commands and the conventions they share.
 #pragma once
 

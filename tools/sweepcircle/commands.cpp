@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The commands: triangulate, generate, verify.
 #include <algorithm>
 #include <charconv>

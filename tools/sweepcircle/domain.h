@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the commands that triangulate a .poly share (poly_command.cpp); their quality options
 // are in quality.h.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // --kernel cgal: CGAL's filtered exact predicates (Epick) behind the same algorithm.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <sweepcircle/cgal_kernel.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The triangulation instantiated once per kernel the program offers, each in its own source.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the command-line program. Every failure ends here as one line on stderr,
 // "sweepcircle: FILE:LINE: problem" for files, and a non-zero exit status.
 #include <cstdio>

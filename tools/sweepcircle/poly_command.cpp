@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `sweepcircle triangulate DOMAIN.poly`: the constrained Delaunay triangulation of a planar
 // straight-line graph, as Triangle's -p gives it (commands.cpp hands .poly inputs here), and
 // with --min-angle / --max-area / --region-areas the quality mesh refined from it (quality.h).

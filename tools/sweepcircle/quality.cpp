@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The quality request shared by `triangle` and `triangulate DOMAIN.poly` (quality.h). The one
 // instantiation of refine() in the program is here.
 #include "quality.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the commands that refine a domain share (quality.cpp): the quality request read from a
 // command line (`triangle`'s -q -a -S -Y, `triangulate`'s --min-angle, --max-area,
 // --region-areas, --max-steiner, --no-boundary-steiner), its limits and messages, the call of

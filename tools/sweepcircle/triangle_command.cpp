@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `sweepcircle triangle [-switches] INPUT`: a drop-in for Triangle's command line (its switches
 // that matter, its input files, its output names and file contents), on top of the constrained
 // triangulation and the refinement. What differs from Triangle is in tools/README.md.

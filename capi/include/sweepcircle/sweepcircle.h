@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* sweepcircle: the C API (C99, also valid C++). Link sweepcircle::c (CMake) or
  * `pkg-config --libs sweepcircle`.
  *

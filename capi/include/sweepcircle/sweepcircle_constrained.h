@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* sweepcircle: the C API of the constrained Delaunay triangulation (C99, also valid C++):
  * points plus segments (a planar straight-line graph), holes and regions, as the C++
  * sweepcircle::triangulate_constrained (<sweepcircle/constrained.h> documents every array).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: AdaptiveKernel, the default: exact signs at nearly the cost of a double determinant.
 //
 // Each predicate runs Shewchuk's ladder (1997):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: CgalKernel<K>, the Kernel concept over a CGAL kernel (built when CGAL is found).
 //
 // Typical K: CGAL::Exact_predicates_inexact_constructions_kernel (Epick, filtered exact

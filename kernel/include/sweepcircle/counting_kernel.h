@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: Counting<K>, a kernel that forwards to K and counts the calls of each predicate,
 // and, when K reports its stages (AdaptiveKernel's staged overloads), which stage settled each
 // call: counts().stage(Predicate::incircle, AdaptiveStage::expansion).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the error bounds of the fast (stage A) filters, constexpr, each with its source.
 //
 // epsilon = 2^-53 is half an ulp of 1 (the unit roundoff of round-to-nearest binary64): every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: ExactKernel<Number>, every predicate evaluated exactly in one number type. It is
 // the big-number stage of AdaptiveKernel and, with a rational Number, an oracle for tests.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the exact number types, chosen in one place, and exact conversion from double.
 //
 // The default exact evaluation (ExactKernel<>, and AdaptiveKernel's last stage) needs no big

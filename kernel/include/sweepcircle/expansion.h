@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: error-free transformations and floating-point expansion arithmetic.
 //
 // After Shewchuk (1997), Sections 2 and 3. An expansion is a sum of doubles ("components"),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: FixedInteger<Limbs>, a signed integer of at most 64 Limbs bits with its storage
 // inline: the number type of the exact stage (exact_number.h sizes it for each predicate).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: FloatKernel, the plain double determinants with no filter.
 //
 // The non-robust baseline: fast, and wrong on nearly degenerate input (its signs can be wrong,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: what the predicates assume of floating-point arithmetic, checked at compile time.
 //
 // Every error bound and error-free transformation in this library assumes IEEE-754 binary64 with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the geometry kernel. Umbrella header.
 //
 //   Sign, Point2, Point3                 types.h

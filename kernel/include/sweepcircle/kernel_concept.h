@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the Kernel concept -- what an algorithm may ask of a kernel.
 //
 // A Kernel is a default-constructible, copyable class K. With `k` an object of type K (the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the value types every kernel and algorithm shares.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: point-set generators -- the paper's distributions (Figure 14, the tilted grids of
 // Table 2, the boundary sets of Table 4) and the degenerate families that break other codes.
 //

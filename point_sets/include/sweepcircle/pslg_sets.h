@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: generators of planar straight-line graphs (domains for the constrained
 // triangulation): points, segments between them, hole seeds and region seeds, as a .poly holds
 // them. Deterministic for a given (family, n, seed), as point_sets.h (whose uniform points fill

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Shared by the add_subdirectory and FetchContent consumers: sweepcircle as a subproject adds no
 # tests, tools or benchmarks, and its targets build the examples.
 if(NOT SWEEPCIRCLE_SOURCE_DIR)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Readers: a line scanner over a byte buffer, std::from_chars for numbers (no iostreams, no
 // locale, no copies), errors as FileError with the line number.
 #include <sweepcircle/io/input.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Writers: numbers through std::to_chars into a 1 MiB buffer; files through a temporary + rename,
 // devices and pipes directly.
 #include <sweepcircle/io/output.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Triangle's .poly reader (see poly.h).
 #include "sweepcircle/io/poly.h"
 

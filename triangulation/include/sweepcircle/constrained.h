@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the constrained Delaunay triangulation of a planar straight-line graph (points,
 // segments, holes, regions). Public header.
 //

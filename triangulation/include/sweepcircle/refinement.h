@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: quality mesh generation by Delaunay refinement (Ruppert 1995; Chew's second
 // algorithm as Shewchuk 1997 analyses it; Üngör's off-centres, 2004). Public header.
 //

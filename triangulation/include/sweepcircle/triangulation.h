@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the Delaunay triangulation. Umbrella header.
 //
 //   triangulate<Kernel>(points, n[, options][, kernel])   detail/delaunay.h (the driver),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: what triangulate() takes and returns (no algorithm here).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the exact verifier of a planar Delaunay triangulation given as plain index arrays.
 //
 // Shares no code with the sweep beyond the kernel's predicates, so it can judge it -- and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the exact verifier's definitions (included at the end of verify.h).
 //
 // Every geometric decision is an exact predicate of the kernel (orient2d, incircle) or an exact

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the out-of-line stages of AdaptiveKernel, run after the stage-A filter failed.
 //
 // For orient2d, incircle and compare_distance, an exact fixed-width integer evaluation comes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the one description of each predicate's determinant.
 //
 // Every kernel evaluates the same expression trees: FloatKernel in double (rounded),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the fixed-width integer stage of orient2d, incircle and compare_distance.
 //
 // When the coordinates of one call have close binary exponents (the common case of

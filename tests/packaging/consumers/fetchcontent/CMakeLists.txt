@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A host project that gets sweepcircle with FetchContent (tests/packaging/ci.sh builds it; the
 # source is the local checkout, so no network).
 cmake_minimum_required(VERSION 3.25)

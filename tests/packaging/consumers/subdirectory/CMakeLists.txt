@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A host project that vendors sweepcircle with add_subdirectory (tests/packaging/ci.sh builds it).
 cmake_minimum_required(VERSION 3.25)
 project(sweepcircle_consumer_subdirectory LANGUAGES C CXX Fortran)

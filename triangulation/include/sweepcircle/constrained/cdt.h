@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: triangulate_constrained(), segment insertion into the flat arrays of a Delaunay
 // triangulation (included by constrained.h).
 //

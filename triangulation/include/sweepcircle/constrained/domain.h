@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the domain of a constrained triangulation: exterior and holes eaten by flood fill
 // across unconstrained edges, regions tagged (included by constrained/cdt.h).
 #pragma once

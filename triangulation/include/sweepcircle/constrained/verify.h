@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: verify_constrained(), the exact verifier of a constrained Delaunay triangulation
 // (included by constrained.h). Shares no code with the algorithm beyond the kernel's predicates.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: what every phase of one triangulation shares -- the distinct points, the mesh, its
 // boundary (the frontier, later the hull), the flip stack, the exact tests and the counters.
 //

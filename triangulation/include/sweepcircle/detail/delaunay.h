@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: one call of triangulate() -- check the input, build the sweep order, run the
 // algorithm Options::algorithm asks for, write the result.
 //

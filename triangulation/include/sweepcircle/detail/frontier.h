@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the frontier -- a hash table over a circular doubly linked list (paper, Section 4,
 // Figure 10). After the sweep (and throughout incremental insertion) the same list is the convex
 // hull.

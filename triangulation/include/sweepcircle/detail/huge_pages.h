@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: reserve a big std::vector and ask Linux for transparent huge pages before the
 // first write.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: exact incremental insertion into a convex Delaunay triangulation -- locate by a
 // walk, split the triangle or edge holding the site (or fan it to the visible hull edges),
 // restore the Delaunay property by Lawson flips. Used for the sites the sweep defers and, in BRIO

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the order of randomised incremental insertion -- a biased randomised insertion
 // order (BRIO; Amenta, Choi & Rote 2003) with a Hilbert order inside each round.
 //

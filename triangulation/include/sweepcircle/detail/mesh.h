@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the triangle mesh as flat arrays (delaunator's layout) and Lawson's edge flips.
 //
 //   tri[e]   the vertex half-edge e starts at; triangle t owns half-edges 3t, 3t+1, 3t+2,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the canonical tie-break for cocircular points (symbolic perturbation).
 //
 // Conceptually each point p is lifted to x^2 + y^2 + eps^(rank p), the rank growing with the

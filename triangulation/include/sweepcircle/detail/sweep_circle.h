@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the sweep-circle Delaunay triangulation (Biniaz & Dastghaibyfard 2011), its three
 // phases named as in the paper's Algorithm 1, every decision by an exact predicate.
 //

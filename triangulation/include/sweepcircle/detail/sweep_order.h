@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the sweep order -- input checks, the first triangle and the pole, a scaled frame
 // for floating-point hints, distance keys from the pole, a radix sort, and the merging of exact
 // duplicates (paper, Section 3.1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the geometry of refinement (included by refinement.h): the one exact predicate it
 // adds (encroachment), and the rounded constructions and measures, which decide nothing about
 // topology (a construction only proposes a point; the mesh decides by exact predicates).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: vertex insertion into a constrained Delaunay triangulation for refinement
 // (included by refinement.h): location by an exact walk, Bowyer-Watson cavities that never cross
 // a constrained or boundary edge, and the split of a subsegment through a new vertex.

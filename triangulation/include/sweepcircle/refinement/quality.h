@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: the quality bounds of refinement, in one place (included by refinement.h): what
 // a "bad" triangle is, the statistics Triangle's -V prints, and check_quality(), which tests
 // call beside verify_constrained().

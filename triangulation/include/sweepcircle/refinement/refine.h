@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle: refine(), Delaunay refinement of a constrained triangulation (included by
 // refinement.h; see there for what it guarantees).
 //

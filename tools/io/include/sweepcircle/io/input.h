@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle::io -- readers of point and triangle files (Triangle's .node/.ele, plain text x y,
 // raw little-endian float64 pairs). They know nothing of the sweep: they produce plain arrays.
 //

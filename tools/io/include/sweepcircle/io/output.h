@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle::io -- writers of points (.node, text, bin) and triangulations (.ele, OFF, OBJ,
 // legacy VTK, SVG), and files that appear complete or not at all.
 #pragma once

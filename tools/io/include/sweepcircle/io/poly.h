@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sweepcircle::io -- Triangle's .poly (a planar straight-line graph: vertices, segments, holes,
 // regional attributes), read into plain arrays; knows nothing of the triangulation.
 #pragma once
