@@ -3,20 +3,16 @@ cmake_minimum_required(VERSION 3.25)
 project(sweepcircle VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Exact geometric predicates and a fast robust sweep-circle Delaunay triangulation")
 
-# Options a host project wants off are off unless sweepcircle is the top-level project.
-if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
-  set(SWEEPCIRCLE_IS_TOP_LEVEL ON)
-else()
-  set(SWEEPCIRCLE_IS_TOP_LEVEL OFF)
-endif()
-option(SWEEPCIRCLE_BUILD_TESTS "Build the test suite" ${SWEEPCIRCLE_IS_TOP_LEVEL})
-option(SWEEPCIRCLE_BUILD_TOOLS "Build the sweepcircle command-line program" ${SWEEPCIRCLE_IS_TOP_LEVEL})
-option(SWEEPCIRCLE_BUILD_BENCH "Build the benchmarks" ${SWEEPCIRCLE_IS_TOP_LEVEL})
+# Options a host project wants off are off unless sweepcircle is the top-level project
+# (PROJECT_IS_TOP_LEVEL, set by project() since CMake 3.21).
+option(SWEEPCIRCLE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(SWEEPCIRCLE_BUILD_TOOLS "Build the sweepcircle command-line program" ${PROJECT_IS_TOP_LEVEL})
+option(SWEEPCIRCLE_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(SWEEPCIRCLE_FUZZ "Build the fuzz targets with clang's libFuzzer (-fsanitize=fuzzer)" OFF)
 option(SWEEPCIRCLE_WERROR "Treat warnings as errors in the project's own targets" OFF)
 option(SWEEPCIRCLE_USE_GMP "Use GMP as Boost.Multiprecision's backend when found" ON)
 
-if(SWEEPCIRCLE_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -45,7 +41,7 @@ endif()
 # The Python package (python/): on by default when top-level, except in fuzzing builds (their
 # sanitizer flags make an extension that cannot load into the interpreter); ON and pybind11 or
 # NumPy missing is a configure error.
-if(SWEEPCIRCLE_IS_TOP_LEVEL AND NOT SWEEPCIRCLE_FUZZ)
+if(PROJECT_IS_TOP_LEVEL AND NOT SWEEPCIRCLE_FUZZ)
   set(_sweepcircle_python_default ON)
 else()
   set(_sweepcircle_python_default OFF)
