@@ -19,7 +19,11 @@ set_target_properties(sweepcircle_c PROPERTIES
 target_include_directories(sweepcircle_c PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(sweepcircle_c PRIVATE sweepcircle::triangulation $<BUILD_INTERFACE:sweepcircle_warnings>)
+target_link_libraries(sweepcircle_c PRIVATE sweepcircle::triangulation)
+# The warning flags as options, not as a link to sweepcircle_warnings: a static library's private
+# links are exported ($<LINK_ONLY:...>, also into the build tree's package), and
+# sweepcircle_warnings is no part of the package.
+target_compile_options(sweepcircle_c PRIVATE $<TARGET_PROPERTY:sweepcircle_warnings,INTERFACE_COMPILE_OPTIONS>)
 target_compile_definitions(sweepcircle_c PRIVATE SWEEPCIRCLE_VERSION_STRING="${PROJECT_VERSION}")
 get_target_property(_sweepcircle_c_type sweepcircle_c TYPE)
 if(_sweepcircle_c_type STREQUAL "SHARED_LIBRARY")

@@ -11,9 +11,11 @@ if(SWEEPCIRCLE_USE_GMP)
   find_library(GMP_LIBRARY gmp)
   if(GMP_INCLUDE_DIR AND GMP_LIBRARY)
     set(SWEEPCIRCLE_HAVE_GMP ON)
-    if(NOT TARGET sweepcircle_gmp)
-      add_library(sweepcircle_gmp INTERFACE IMPORTED)
-      set_target_properties(sweepcircle_gmp PROPERTIES
+    # The name sweepcircleConfig.cmake gives it too, so the exported targets (installed and
+    # build tree) name the same target as this build.
+    if(NOT TARGET sweepcircle::gmp)
+      add_library(sweepcircle::gmp INTERFACE IMPORTED)
+      set_target_properties(sweepcircle::gmp PROPERTIES
         INTERFACE_INCLUDE_DIRECTORIES "${GMP_INCLUDE_DIR}"
         INTERFACE_LINK_LIBRARIES "${GMP_LIBRARY}")
     endif()

@@ -2,6 +2,8 @@
 # `cmake --install`: headers, the sweepcircle::c library, the CMake package
 # (lib/cmake/sweepcircle: sweepcircleConfig.cmake, ...ConfigVersion.cmake, ...Targets.cmake)
 # and a pkg-config file (lib/pkgconfig/sweepcircle.pc).
+# The build tree is a CMake package too, made from the same template: find_package(sweepcircle
+# CONFIG) with -Dsweepcircle_DIR=<this build tree> uses the library without installing it.
 option(SWEEPCIRCLE_INSTALL "Generate sweepcircle's install rules (also when used as a subproject)" ON)
 if(NOT SWEEPCIRCLE_INSTALL)
   return()
@@ -41,6 +43,9 @@ install(TARGETS ${_sweepcircle_targets} EXPORT sweepcircleTargets
         INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(EXPORT sweepcircleTargets NAMESPACE sweepcircle:: FILE sweepcircleTargets.cmake
         DESTINATION "${SWEEPCIRCLE_INSTALL_CMAKEDIR}" COMPONENT sweepcircle_development)
+# The same targets for the build tree (headers from the source tree, the library from here).
+export(EXPORT sweepcircleTargets NAMESPACE sweepcircle::
+       FILE "${PROJECT_BINARY_DIR}/sweepcircleTargets.cmake")
 
 # The config file re-finds what the exported targets name: Boost::headers, and GMP when this
 # build used it (with this build's GMP as the first place to look).
@@ -49,14 +54,22 @@ set(SWEEPCIRCLE_GMP_LIBRARY_DIR "")
 if(SWEEPCIRCLE_HAVE_GMP)
   get_filename_component(SWEEPCIRCLE_GMP_LIBRARY_DIR "${GMP_LIBRARY}" DIRECTORY)
 endif()
+# One template, configured twice: for the prefix (paths relative to it, so the installed tree
+# can move) and for the build tree (the Fortran module from the source tree).
 set(SWEEPCIRCLE_FORTRAN_MODULE_INSTALLED "${CMAKE_INSTALL_DATADIR}/sweepcircle/fortran/sweepcircle.f90")
+set(SWEEPCIRCLE_FORTRAN_MODULE "${SWEEPCIRCLE_FORTRAN_MODULE_INSTALLED}")
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/sweepcircleConfig.cmake.in"
+  "${PROJECT_BINARY_DIR}/CMakeFiles/sweepcircle-install/sweepcircleConfig.cmake"
+  INSTALL_DESTINATION "${SWEEPCIRCLE_INSTALL_CMAKEDIR}"
+  PATH_VARS SWEEPCIRCLE_FORTRAN_MODULE)
+set(SWEEPCIRCLE_FORTRAN_MODULE "${PROJECT_SOURCE_DIR}/capi/fortran/sweepcircle.f90")
 configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/sweepcircleConfig.cmake.in"
   "${PROJECT_BINARY_DIR}/sweepcircleConfig.cmake"
-  INSTALL_DESTINATION "${SWEEPCIRCLE_INSTALL_CMAKEDIR}"
-  PATH_VARS SWEEPCIRCLE_FORTRAN_MODULE_INSTALLED)
+  INSTALL_DESTINATION "${PROJECT_BINARY_DIR}" INSTALL_PREFIX "${PROJECT_BINARY_DIR}"
+  PATH_VARS SWEEPCIRCLE_FORTRAN_MODULE)
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/sweepcircleConfigVersion.cmake"
   VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion)
-install(FILES "${PROJECT_BINARY_DIR}/sweepcircleConfig.cmake"
+install(FILES "${PROJECT_BINARY_DIR}/CMakeFiles/sweepcircle-install/sweepcircleConfig.cmake"
               "${PROJECT_BINARY_DIR}/sweepcircleConfigVersion.cmake"
         DESTINATION "${SWEEPCIRCLE_INSTALL_CMAKEDIR}" COMPONENT sweepcircle_development)
 

@@ -13,6 +13,7 @@ target_compile_options(sweepcircle_kernel INTERFACE
   $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-ffp-contract=off>)
 if(SWEEPCIRCLE_HAVE_GMP)
   target_compile_definitions(sweepcircle_kernel INTERFACE SWEEPCIRCLE_HAVE_GMP=1)
-  # Installed: sweepcircle::gmp is found and defined by sweepcircleConfig.cmake.
-  target_link_libraries(sweepcircle_kernel INTERFACE $<BUILD_INTERFACE:sweepcircle_gmp> $<INSTALL_INTERFACE:sweepcircle::gmp>)
+  # sweepcircle::gmp: defined by cmake/SweepcircleDependencies.cmake in this build, and by
+  # sweepcircleConfig.cmake for a user of the package (installed or build tree).
+  target_link_libraries(sweepcircle_kernel INTERFACE sweepcircle::gmp)
 endif()

@@ -3,8 +3,8 @@
 # Packaging CI (run by scripts/run-tests.sh): install sweepcircle into a temporary prefix and
 # build and run the C++, C and Fortran examples against the installed package only (the C and
 # Fortran ones are C-only and Fortran-only CMake projects); then the pkg-config file (C, C++,
-# Fortran through its fortran_module variable), an add_subdirectory and a FetchContent consumer,
-# and a GMP-off install.
+# Fortran through its fortran_module variable), the C++ and C examples against a build tree (no
+# install), an add_subdirectory and a FetchContent consumer, and a GMP-off install.
 # Every example triangulates the same mesh, so their outputs must agree line for line.
 # Usage: tests/packaging/ci.sh      (KEEP=1 keeps the temporary directory)
 set -euo pipefail
@@ -90,6 +90,22 @@ run_example cpp "$work/example-cpp/triangulate_mesh"
 run_example c "$work/example-c/triangulate_mesh_c"
 grep -q 'NaN input: status 2 (non-finite input), point 2' "$work/c.err" || fail "C example: NaN not reported"
 run_example fortran "$work/example-fortran/triangulate_mesh_f"
+
+step "examples/cpp and examples/c against a build tree (sweepcircle_DIR, nothing installed)"
+# A fresh library-only build: its sweepcircleConfig.cmake is made from the same template as the
+# installed one; the headers come from the source tree, libsweepcircle_c from the build tree.
+quiet cmake -S "$here" -B "$work/build-tree" "${isolated[@]}" "${project_off[@]}" -DSWEEPCIRCLE_WERROR=ON
+quiet cmake --build "$work/build-tree" -j "$jobs"
+for lang in cpp c; do
+  quiet cmake -S "$here/examples/$lang" -B "$work/example-$lang-build-tree" "${isolated[@]}" \
+    -Dsweepcircle_DIR="$work/build-tree"
+  found=$(sed -n 's/^sweepcircle_DIR:PATH=//p' "$work/example-$lang-build-tree/CMakeCache.txt")
+  [ "$found" = "$work/build-tree" ] || fail "examples/$lang against the build tree found sweepcircle in '$found'"
+  quiet cmake --build "$work/example-$lang-build-tree" -j "$jobs"
+done
+run_example cpp-build-tree "$work/example-cpp-build-tree/triangulate_mesh"
+run_example c-build-tree "$work/example-c-build-tree/triangulate_mesh_c"
+rm -rf "$work/build-tree"
 
 step "version check: a request for another major version is refused"
 mkdir -p "$work/version2"
