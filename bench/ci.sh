@@ -9,7 +9,7 @@ cd "$here"
 build=build/ci
 jobs=${JOBS:-$(nproc)}
 [ -f "$build/CMakeCache.txt" ] || cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSWEEPCIRCLE_WERROR=ON
-cmake -S . -B "$build" >/dev/null  # picks up headers that appeared since the last configure
+cmake -S . -B "$build" >/dev/null  # re-run: finds a CGAL installed since the last configure
 targets=()
 known=$(cmake --build "$build" --target help)  # read whole: grep -q would break the pipe
 for t in sweepcircle_paper sweepcircle_bench_triangulation sweepcircle_bench_outlines; do
@@ -23,19 +23,19 @@ cmake --build "$build" --target "${targets[@]}" -j "$jobs"
 
 out="$build/bench-quick"
 rm -rf "$out"
-if [ -x "$build/bench/paper/sweepcircle_paper" ]; then
+# Every configured target runs; a configured target whose program is missing is an error.
+configured() { [[ " ${targets[*]} " == *" $1 "* ]]; }
+if configured sweepcircle_paper; then
   "$build/bench/paper/sweepcircle_paper" --quick --out "$out" >/dev/null
   gnuplot -e "dir='$out'" bench/paper/plots.gp
-  plots=(growth memory)
-  [ -f triangulation/include/sweepcircle/triangulation.h ] && plots+=(ksweep_time ksweep_searches frontier phases)
-  for plot in "${plots[@]}"; do
+  for plot in growth memory ksweep_time ksweep_searches frontier phases; do
     [ -s "$out/$plot.svg" ] || { echo "bench/ci.sh: $plot.svg missing" >&2; exit 1; }
   done
 fi
-if [ -x "$build/bench/triangulation/sweepcircle_bench_triangulation" ]; then
+if configured sweepcircle_bench_triangulation; then
   "$build/bench/triangulation/sweepcircle_bench_triangulation" --quick
 fi
-if [ -x "$build/bench/outlines/sweepcircle_bench_outlines" ]; then
+if configured sweepcircle_bench_outlines; then
   "$build/bench/outlines/sweepcircle_bench_outlines" --quick --out "$out/outlines"
 fi
 echo "bench/ci.sh: quick benchmarks passed"

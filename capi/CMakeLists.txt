@@ -1,12 +1,6 @@
 # SPDX-License-Identifier: MIT
 # sweepcircle::c -- the C API: a C99 header and a small compiled library (C++ inside) that
 # C programs link, and Fortran programs through the iso_c_binding module in fortran/.
-if(NOT EXISTS "${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle/triangulation.h")
-  # The C API wraps triangulate(); until that header exists the rest of the tree still builds.
-  message(STATUS "sweepcircle: <sweepcircle/triangulation.h> not present; sweepcircle::c not built")
-  return()
-endif()
-
 # Static unless BUILD_SHARED_LIBS; position-independent either way, so it can go into a host's
 # shared library or Python/Fortran extension module.
 add_library(sweepcircle_c src/sweepcircle_c.cpp src/sweepcircle_constrained_c.cpp)

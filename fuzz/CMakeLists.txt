@@ -43,6 +43,8 @@ function(sweepcircle_add_fuzzer name)
   target_link_libraries(${target} PRIVATE sweepcircle_warnings ${F_LIBS})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  # crashers/<target>/ holds the reproducers of bugs found (fuzz/run.sh), so only some targets
+  # have one; the corpus is always there (a missing one fails the replay).
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/crashers/${name})
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/crashers/${name})
   endif()
@@ -67,31 +69,25 @@ foreach(predicate orient2d incircle orient3d insphere compare_distance)
   sweepcircle_add_fuzzer(${predicate} SOURCES ${predicate}.cpp LIBS sweepcircle::kernel)
 endforeach()
 
-# The triangulation target, once triangulate() and verify() exist.
-set(_tri_include ${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle)
-if(EXISTS ${_tri_include}/triangulation.h AND EXISTS ${_tri_include}/verify_impl.h)
-  sweepcircle_add_fuzzer(triangulation SOURCES triangulation.cpp LIBS sweepcircle::triangulation)
-  if(CGAL_FOUND AND SWEEPCIRCLE_FUZZ_CGAL)
-    target_link_libraries(fuzz_triangulation PRIVATE CGAL::CGAL)
-    target_compile_definitions(fuzz_triangulation PRIVATE SWEEPCIRCLE_FUZZ_HAVE_CGAL=1)
-  endif()
+sweepcircle_add_fuzzer(triangulation SOURCES triangulation.cpp LIBS sweepcircle::triangulation)
+if(CGAL_FOUND AND SWEEPCIRCLE_FUZZ_CGAL)
+  target_link_libraries(fuzz_triangulation PRIVATE CGAL::CGAL)
+  target_compile_definitions(fuzz_triangulation PRIVATE SWEEPCIRCLE_FUZZ_HAVE_CGAL=1)
 endif()
 
 # Slow inputs as a bug class: the work of triangulate() within the guarantee's bound.
 sweepcircle_add_fuzzer(work_bound SOURCES work_bound.cpp LIBS sweepcircle::triangulation)
 
 # The constrained triangulation target (issue 10).
-if(EXISTS ${_tri_include}/constrained.h)
-  sweepcircle_add_fuzzer(constrained SOURCES constrained.cpp LIBS sweepcircle::triangulation)
-  if(SWEEPCIRCLE_BUILD_TESTS)  # the corpus again with the crossings also split and verified
-    add_test(NAME fuzz_replay_constrained_split COMMAND ${fuzz_replay_command_constrained})
-    set_tests_properties(fuzz_replay_constrained_split PROPERTIES LABELS fuzz ENVIRONMENT SWEEPCIRCLE_FUZZ_SPLIT=1)
-  endif()
+sweepcircle_add_fuzzer(constrained SOURCES constrained.cpp LIBS sweepcircle::triangulation)
+if(SWEEPCIRCLE_BUILD_TESTS)  # the corpus again with the crossings also split and verified
+  add_test(NAME fuzz_replay_constrained_split COMMAND ${fuzz_replay_command_constrained})
+  set_tests_properties(fuzz_replay_constrained_split PROPERTIES LABELS fuzz ENVIRONMENT SWEEPCIRCLE_FUZZ_SPLIT=1)
 endif()
 
 # The command-line tool's readers, compiled into the target itself so that they carry the
-# target's instrumentation and sanitizers.
-if(DEFINED SWEEPCIRCLE_IO_SOURCES AND DEFINED SWEEPCIRCLE_IO_INCLUDE_DIR)
+# target's instrumentation and sanitizers. They are part of tools/, so no tools, no target.
+if(SWEEPCIRCLE_BUILD_TOOLS)
   sweepcircle_add_fuzzer(parsers SOURCES parsers.cpp ${SWEEPCIRCLE_IO_SOURCES} LIBS sweepcircle::kernel)
   target_include_directories(fuzz_parsers PRIVATE ${SWEEPCIRCLE_IO_INCLUDE_DIR})
 endif()

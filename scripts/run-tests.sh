@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: MIT
 # All tests, from a fresh Debian 12 machine: installs what is missing, builds with -Werror,
 # runs ctest; then builds again under AddressSanitizer + UndefinedBehaviorSanitizer and runs
-# ctest again; then the thread tests under ThreadSanitizer; then the extra stages (fuzzing,
-# packaging, benchmark smoke run) when present.
+# ctest again; then the thread tests under ThreadSanitizer; then the stages of fuzzing,
+# packaging and the benchmark smoke run (a missing one is an error, not a skipped stage).
 # Usage: scripts/run-tests.sh      (build trees under build/)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -43,9 +43,8 @@ TSAN_OPTIONS=halt_on_error=1 ctest --test-dir build/tsan --output-on-failure -j 
 
 # Further stages, each a script of its own part of the project.
 for extra in fuzz/ci.sh tests/packaging/ci.sh bench/ci.sh; do
-  if [ -x "$extra" ]; then
-    stage "$extra"
-    "$extra"
-  fi
+  [ -x "$extra" ] || { echo "run-tests: $extra is missing or not executable" >&2; exit 1; }
+  stage "$extra"
+  "$extra"
 done
 echo "run-tests: all stages passed"

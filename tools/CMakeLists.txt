@@ -20,13 +20,6 @@ target_compile_features(sweepcircle_io PUBLIC cxx_std_17)
 add_executable(sweepcircle_io_read_bench EXCLUDE_FROM_ALL io/bench/read_node.cpp)
 target_link_libraries(sweepcircle_io_read_bench PRIVATE sweepcircle_io sweepcircle_point_sets sweepcircle_warnings)
 
-# The program needs triangulate() and verify(); until those headers exist the rest still builds.
-set(_tri_include ${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle)
-if(NOT EXISTS ${_tri_include}/triangulation.h OR NOT EXISTS ${_tri_include}/verify_impl.h)
-  message(STATUS "sweepcircle: <sweepcircle/triangulation.h> or verify_impl.h not present; the sweepcircle program is not built")
-  return()
-endif()
-
 # One source per kernel, so the (large) triangulation instantiations compile in parallel.
 set(_cli_sources
   sweepcircle/main.cpp

@@ -9,14 +9,6 @@ endif()
 add_executable(sweepcircle_paper paper.cpp)
 target_link_libraries(sweepcircle_paper PRIVATE sweepcircle_warnings sweepcircle::triangulation
                       sweepcircle_point_sets CGAL::CGAL)
-# Built before the triangulation lands too (CGAL side only), so the tree always builds.
-set(_inc "${PROJECT_SOURCE_DIR}/triangulation/include/sweepcircle")
-if(EXISTS "${_inc}/triangulation.h")
-  target_compile_definitions(sweepcircle_paper PRIVATE SWEEPCIRCLE_BENCH_HAVE_TRIANGULATION=1)
-endif()
-if(EXISTS "${_inc}/verify_impl.h")
-  target_compile_definitions(sweepcircle_paper PRIVATE SWEEPCIRCLE_BENCH_HAVE_VERIFY=1)
-endif()
 # The machine description names the flags the program was built with.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _cfg)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_cfg}}" _flags)

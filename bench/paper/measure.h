@@ -24,12 +24,8 @@
 
 #include <sweepcircle/kernel.h>
 #include <sweepcircle/point_sets.h>
-#ifdef SWEEPCIRCLE_BENCH_HAVE_TRIANGULATION
 #include <sweepcircle/triangulation.h>
-#endif
-#ifdef SWEEPCIRCLE_BENCH_HAVE_VERIFY
 #include <sweepcircle/verify.h>
-#endif
 
 namespace sweepcircle::bench {
 
@@ -182,7 +178,6 @@ inline void run_cgal(std::vector<Point2>& points, const Spec& s, Out& out) {
   }
 }
 
-#ifdef SWEEPCIRCLE_BENCH_HAVE_TRIANGULATION
 inline BasinHeuristic parse_basin(const std::string& b) {
   if (b == "none") return BasinHeuristic::none;
   if (b == "angle") return BasinHeuristic::angle;
@@ -241,16 +236,13 @@ void run_sweep(std::vector<Point2>& points, const Spec& s, Out& out, Kernel& ker
     t = triangulate(points.data(), points.size(), o, kernel);
     out["wall_warm"] = timer.wall();
   }
-#ifdef SWEEPCIRCLE_BENCH_HAVE_VERIFY
   if (s.verify) {
     const VerifyReport report = verify(points.data(), points.size(), t);
     out["valid"] = report.ok();
     out["violations"] = static_cast<double>(report.violations.size());
     if (!report.ok()) std::fprintf(stderr, "verify: %s\n", report.summary().substr(0, 2000).c_str());
   }
-#endif
 }
-#endif
 
 }  // namespace detail
 
@@ -264,7 +256,6 @@ inline int child_main(const Spec& s) {
     if (s.algo == "cgal") {
       detail::run_cgal(points, s, out);
     } else {
-#ifdef SWEEPCIRCLE_BENCH_HAVE_TRIANGULATION
       if (s.algo == "adaptive") {
         AdaptiveKernel kernel;
         detail::run_sweep(points, s, out, kernel);
@@ -283,9 +274,6 @@ inline int child_main(const Spec& s) {
       } else {
         throw std::invalid_argument("unknown algo '" + s.algo + "'");
       }
-#else
-      throw std::runtime_error("built without <sweepcircle/triangulation.h>");
-#endif
     }
   } catch (const std::exception& e) {
     error = e.what();

@@ -184,17 +184,7 @@ class Runner {
   }
 
   const Record& run(const std::string& section, int rep, const Spec& spec) {
-#ifdef SWEEPCIRCLE_BENCH_HAVE_TRIANGULATION
     Record r{section, rep, spec, execute(spec)};
-#else
-    // Built before the triangulation existed: only CGAL runs; the sweepcircle cells stay empty.
-    Record r{section, rep, spec, spec.algo == "cgal" ? execute(spec) : Result{}};
-    if (spec.algo != "cgal") {
-      r.result.error = "not built";
-      records.push_back(std::move(r));
-      return records.back();
-    }
-#endif
     const Result& res = r.result;
     std::fprintf(stderr, "[%s] %-8s %-9s n=%-9zu tilt=%-4g k=%-7g %s rep %d: %s\n", section.c_str(),
                  spec.algo.c_str(), spec.family.c_str(), spec.n, spec.tilt, spec.k,
@@ -946,10 +936,6 @@ int driver(int argc, char** argv) {
     std::fprintf(stderr, "sweepcircle_paper: %s\n", e.what());
     return 2;
   }
-#ifndef SWEEPCIRCLE_BENCH_HAVE_TRIANGULATION
-  std::fprintf(stderr, "sweepcircle_paper: built without <sweepcircle/triangulation.h>; "
-                       "sweepcircle runs will fail\n");
-#endif
   if (std::system(("mkdir -p '" + c.out + "'").c_str()) != 0) {
     std::fprintf(stderr, "sweepcircle_paper: cannot create %s\n", c.out.c_str());
     return 2;

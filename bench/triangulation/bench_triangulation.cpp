@@ -30,9 +30,7 @@
 
 #include <sweepcircle/point_sets.h>
 #include <sweepcircle/triangulation.h>
-#ifdef SWEEPCIRCLE_BENCH_HAVE_VERIFY
 #include <sweepcircle/verify.h>
-#endif
 
 namespace {
 
@@ -95,14 +93,12 @@ void bm_sweepcircle(benchmark::State& state, Set set, std::size_t n) {
   const Current& c = current(set, n);
   {  // checked once, untimed: a fast wrong answer is not a result
     const sweepcircle::Triangulation t = sweepcircle::triangulate(c.points.data(), n);
-#ifdef SWEEPCIRCLE_BENCH_HAVE_VERIFY
     const sweepcircle::VerifyReport report = sweepcircle::verify(c.points.data(), n, t);
     if (!report.ok()) {
       std::fprintf(stderr, "%s: %s\n", c.key.c_str(), report.summary().substr(0, 2000).c_str());
       state.SkipWithError("verify failed");
       return;
     }
-#endif
     const auto it = cgal_triangles.find(c.key);
     if (it != cgal_triangles.end() && it->second != t.triangle_count()) {
       state.SkipWithError("triangle count differs from CGAL's");

@@ -149,7 +149,7 @@ for kind in subdirectory fetchcontent; do
   quiet cmake --build "$work/consumer-$kind" -j "$jobs"
   run_example "$kind-cpp" "$work/consumer-$kind/consumer_cpp"
   run_example "$kind-c" "$work/consumer-$kind/consumer_c"
-  if [ -x "$work/consumer-$kind/consumer_fortran" ]; then
+  if [ "$kind" = subdirectory ]; then  # the FetchContent consumer has no Fortran
     run_example "$kind-fortran" "$work/consumer-$kind/consumer_fortran"
   fi
   rm -rf "$work/consumer-$kind"
