@@ -2,18 +2,10 @@
 // Compiled with -Wall -Wextra -Wpedantic -Werror by ctest (public_headers_compile_cleanly_*):
 // every public header must be warning-free C++17.
 #include <sweepcircle/kernel.h>
-#if __has_include(<sweepcircle/triangulation.h>)
 #include <sweepcircle/triangulation.h>
-#endif
-#if __has_include(<sweepcircle/verify.h>)
 #include <sweepcircle/verify.h>
-#endif
-#if __has_include(<sweepcircle/constrained.h>)
 #include <sweepcircle/constrained.h>
-#endif
-#if __has_include(<sweepcircle/refinement.h>)
 #include <sweepcircle/refinement.h>
-#endif
 
 int main() {
   const sweepcircle::Point2 a{0, 0}, b{1, 0}, c{0, 1};
