@@ -4,7 +4,8 @@
 # build and run the C++, C and Fortran examples against the installed package only (the C and
 # Fortran ones are C-only and Fortran-only CMake projects); then the pkg-config file (C, C++,
 # Fortran through its fortran_module variable), the C++ and C examples against a build tree (no
-# install), an add_subdirectory and a FetchContent consumer, and a GMP-off install.
+# install), an add_subdirectory and a FetchContent consumer, and a GMP-off install; and the
+# installed package's examples and headers once more with CGAL's headers out of reach.
 # Every example triangulates the same mesh, so their outputs must agree line for line.
 # Usage: tests/packaging/ci.sh      (KEEP=1 keeps the temporary directory)
 set -euo pipefail
@@ -90,6 +91,92 @@ run_example cpp "$work/example-cpp/triangulate_mesh"
 run_example c "$work/example-c/triangulate_mesh_c"
 grep -q 'NaN input: status 2 (non-finite input), point 2' "$work/c.err" || fail "C example: NaN not reported"
 run_example fortran "$work/example-fortran/triangulate_mesh_f"
+
+step "no CGAL: the installed package's examples and headers with CGAL's headers out of reach"
+# CGAL is a test/bench dependency only: a consumer of the package must build on a machine
+# without it. Here CGAL is installed, so a mount namespace (unshare -m, as root) puts an empty
+# tmpfs over its header and CMake package directories while the examples (C++, C, Fortran)
+# configure and build, and while every installed header but cgal_kernel.h is compiled. Without
+# unshare or root, the same builds run with CGAL visible and their dependency files are read
+# instead. Either way no dependency file may name a CGAL header; and cgal_kernel.h is the
+# control: it must fail to compile when CGAL is masked, and name CGAL in its dependencies when not.
+nocgal=$work/no-cgal
+mkdir -p "$nocgal"
+# Where this machine's compiler finds CGAL (empty: not installed).
+# shellcheck disable=SC1003  # tr: blanks and backslashes to newlines
+cgal_headers=$(printf '#include <CGAL/version.h>\n' | c++ -x c++ -M - 2>/dev/null | tr -s ' \\' '\n' |
+               sed -n 's|/version\.h$||p' | head -1) || true
+cgal_masked=()
+if [ -n "$cgal_headers" ]; then
+  cgal_masked=("$cgal_headers")
+  for d in /usr/lib/*/cmake/CGAL /usr/lib/cmake/CGAL /usr/share/cmake/CGAL /usr/local/lib/cmake/CGAL; do
+    if [ -d "$d" ]; then cgal_masked+=("$d"); fi
+  done
+fi
+{
+  echo '// Every installed header but cgal_kernel.h, the umbrella headers first (made by ci.sh).'
+  (cd "$prefix/include" && find sweepcircle -maxdepth 1 -name '*.h' ! -name cgal_kernel.h | sort &&
+     find sweepcircle -mindepth 2 -name '*.h' | sort) | sed 's|.*|#include <&>|'
+  echo 'int main() { return 0; }'
+} >"$nocgal/all_headers.cpp"
+printf '#include <sweepcircle/cgal_kernel.h>\nint main() { return 0; }\n' >"$nocgal/control.cpp"
+# The builds, as a script so that it can run inside the namespace.
+cat >"$nocgal/build.sh" <<'SCRIPT'
+set -eu
+for lang in cpp c fortran; do
+  cmake -S "$here/examples/$lang" -B "$nocgal/example-$lang" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF \
+    -DCMAKE_PREFIX_PATH="$prefix"
+  cmake --build "$nocgal/example-$lang" -j "$jobs"
+done
+# shellcheck disable=SC2046  # the flags are meant to split into words
+c++ -std=c++17 -Wall -Wextra -Wpedantic -Werror -MD -MF "$nocgal/all_headers.d" -o "$nocgal/all_headers" \
+  "$nocgal/all_headers.cpp" $(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs sweepcircle)
+# shellcheck disable=SC2046
+if c++ -std=c++17 -fsyntax-only -MD -MF "$nocgal/control.d" "$nocgal/control.cpp" \
+     $(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags sweepcircle) >"$nocgal/control.log" 2>&1; then
+  echo "control compiled" >"$nocgal/control.status"
+else
+  echo "control failed" >"$nocgal/control.status"
+fi
+SCRIPT
+export here prefix nocgal jobs
+if [ -n "$cgal_headers" ] && [ "$(id -u)" = 0 ] && command -v unshare >/dev/null && unshare -m true 2>/dev/null; then
+  how=masked
+  # shellcheck disable=SC2016  # expanded by the inner shell
+  quiet unshare -m bash -c 'for d in "$@"; do mount -t tmpfs -o ro,size=1m none "$d"; done
+                            exec bash "$nocgal/build.sh"' mask "${cgal_masked[@]}"
+elif [ -n "$cgal_headers" ]; then
+  how=depfiles
+  quiet bash "$nocgal/build.sh"
+else
+  how=absent  # CGAL is not installed: every build here is already one without it
+  quiet bash "$nocgal/build.sh"
+fi
+deps=$(find "$nocgal" -name '*.d' ! -name control.d -type f)
+[ -n "$deps" ] || fail "no dependency files were written under $nocgal"
+# shellcheck disable=SC2086  # one path a line, none with spaces ($work is mktemp's)
+if grep -l 'CGAL/' $deps; then
+  fail "the files above show a consumer build reading CGAL's headers"
+fi
+case $how in
+  masked)
+    [ "$(cat "$nocgal/control.status")" = "control failed" ] ||
+      fail "cgal_kernel.h compiled although CGAL was masked: the mask did not hide ${cgal_masked[*]}"
+    grep -q 'CGAL/' "$nocgal/control.log" || fail "cgal_kernel.h failed, but not for want of CGAL: $(cat "$nocgal/control.log")"
+    echo "packaging: no-CGAL builds ran in a mount namespace with an empty ${cgal_masked[*]}" ;;
+  depfiles)
+    [ "$(cat "$nocgal/control.status")" = "control compiled" ] || fail "cgal_kernel.h did not compile with CGAL visible"
+    grep -q 'CGAL/' "$nocgal/control.d" || fail "the dependency files do not show CGAL even for cgal_kernel.h"
+    echo "packaging: no unshare or not root: no-CGAL checked on the dependency files (CGAL visible)" ;;
+  absent)
+    echo "packaging: CGAL is not installed: the builds above had none" ;;
+esac
+"$nocgal/all_headers" || fail "the all-headers program failed"
+run_example no-cgal-cpp "$nocgal/example-cpp/triangulate_mesh"
+run_example no-cgal-c "$nocgal/example-c/triangulate_mesh_c"
+run_example no-cgal-fortran "$nocgal/example-fortran/triangulate_mesh_f"
+rm -rf "$nocgal"
 
 step "examples/cpp and examples/c against a build tree (sweepcircle_DIR, nothing installed)"
 # A fresh library-only build: its sweepcircleConfig.cmake is made from the same template as the
