@@ -34,6 +34,11 @@ endif()
 if(SWEEPCIRCLE_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
+# The shared fixtures (point sets from delaunator's and CDT's test suites), read by the C++ and
+# the Python tests; a missing folder fails them. Defined once, so a checkout elsewhere (a git
+# worktree) can point at them.
+set(SWEEPCIRCLE_FIXTURES_DIR "${PROJECT_SOURCE_DIR}/../shared/fixtures" CACHE PATH
+    "The shared test fixtures folder (default: ../shared/fixtures beside the checkout)")
 if(SWEEPCIRCLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -59,7 +59,7 @@ foreach(_module pytest hypothesis scipy matplotlib)
 endforeach()
 
 set(_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "PYTHONDONTWRITEBYTECODE=1"
-         "SWEEPCIRCLE_FIXTURES=${PROJECT_SOURCE_DIR}/../shared/fixtures" "MPLBACKEND=Agg")
+         "SWEEPCIRCLE_FIXTURES=${SWEEPCIRCLE_FIXTURES_DIR}" "MPLBACKEND=Agg")
 # One ctest per test file; pytest exits non-zero on a failure and with 5 when nothing is
 # collected, and conftest.py turns a skipped test into a failure.
 file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py")

@@ -6,7 +6,7 @@ if(TARGET sweepcircle_io)
   sweepcircle_add_test(constrained_fixtures_test SOURCES constrained_fixtures_test.cpp
     LIBS sweepcircle::triangulation sweepcircle_io sweepcircle_point_sets)
   target_compile_definitions(constrained_fixtures_test PRIVATE
-    SWEEPCIRCLE_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/../shared/fixtures")
+    SWEEPCIRCLE_FIXTURES_DIR="${SWEEPCIRCLE_FIXTURES_DIR}")
 endif()
 sweepcircle_add_test(constrained_property_test SOURCES constrained_property_test.cpp
   LIBS sweepcircle::triangulation sweepcircle_point_sets)

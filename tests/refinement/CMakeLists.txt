@@ -9,5 +9,5 @@ if(TARGET sweepcircle_io)
     LIBS sweepcircle::triangulation sweepcircle_io)
   target_include_directories(refinement_fixtures_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/constrained)
   target_compile_definitions(refinement_fixtures_test PRIVATE
-    SWEEPCIRCLE_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/../shared/fixtures")
+    SWEEPCIRCLE_FIXTURES_DIR="${SWEEPCIRCLE_FIXTURES_DIR}")
 endif()

@@ -12,7 +12,7 @@ if(TARGET sweepcircle_io)
     LIBS sweepcircle::triangulation sweepcircle_io sweepcircle_point_sets CGAL)
   if(TARGET fixtures_test)
     target_compile_definitions(fixtures_test PRIVATE
-      SWEEPCIRCLE_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/../shared/fixtures")
+      SWEEPCIRCLE_FIXTURES_DIR="${SWEEPCIRCLE_FIXTURES_DIR}")
   endif()
 endif()
 sweepcircle_add_test(property_triangulation_test SOURCES property_triangulation_test.cpp
