@@ -186,7 +186,7 @@ quiet cmake --build "$work/build-tree" -j "$jobs"
 for lang in cpp c; do
   quiet cmake -S "$here/examples/$lang" -B "$work/example-$lang-build-tree" "${isolated[@]}" \
     -Dsweepcircle_DIR="$work/build-tree"
-  found=$(sed -n 's/^sweepcircle_DIR:PATH=//p' "$work/example-$lang-build-tree/CMakeCache.txt")
+  found=$(sed -n 's/^sweepcircle_DIR:[A-Z]*=//p' "$work/example-$lang-build-tree/CMakeCache.txt")
   [ "$found" = "$work/build-tree" ] || fail "examples/$lang against the build tree found sweepcircle in '$found'"
   quiet cmake --build "$work/example-$lang-build-tree" -j "$jobs"
 done
