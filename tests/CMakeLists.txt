@@ -22,9 +22,13 @@ function(sweepcircle_add_test name)
 endfunction()
 
 add_subdirectory(kernel)
-foreach(part triangulation tools packaging threads constrained refinement licence)
+foreach(part triangulation tools threads constrained refinement licence)
   add_subdirectory(${part})  # a missing part is a configure error, not a silent gap
 endforeach()
+# The C API's unit tests live beside the C API.
+if(SWEEPCIRCLE_BUILD_CAPI)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/capi/tests capi)
+endif()
 
 # Public headers compile as C++17 without warnings (-Wall -Wextra -Wpedantic -Werror), with
 # every compiler found (g++ 12 and clang 14 on Debian 12).

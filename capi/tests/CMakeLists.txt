@@ -1,9 +1,7 @@
 # SPDX-License-Identifier: MIT
-# Unit tests of the C API (sweepcircle::c). The packaging itself (install, find_package,
-# add_subdirectory, FetchContent, pkg-config) is tested by ci.sh, which builds whole projects.
-if(NOT TARGET sweepcircle_c)
-  return()
-endif()
+# Unit tests of the C API (sweepcircle::c), beside it; added by tests/CMakeLists.txt, where
+# GoogleTest is found. The packaging itself (install, find_package, add_subdirectory,
+# FetchContent, pkg-config) is tested by tests/packaging/ci.sh, which builds whole projects.
 
 sweepcircle_add_test(capi_test SOURCES capi_test.cpp LIBS sweepcircle::c sweepcircle::triangulation sweepcircle_point_sets)
 target_compile_definitions(capi_test PRIVATE SWEEPCIRCLE_EXPECTED_VERSION="${PROJECT_VERSION}")
