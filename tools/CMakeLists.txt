@@ -16,10 +16,6 @@ target_include_directories(sweepcircle_io PUBLIC ${SWEEPCIRCLE_IO_INCLUDE_DIR})
 target_link_libraries(sweepcircle_io PUBLIC sweepcircle::kernel PRIVATE sweepcircle_warnings)
 target_compile_features(sweepcircle_io PUBLIC cxx_std_17)
 
-# Reading speed against bare std::from_chars (not built by default).
-add_executable(sweepcircle_io_read_bench EXCLUDE_FROM_ALL io/bench/read_node.cpp)
-target_link_libraries(sweepcircle_io_read_bench PRIVATE sweepcircle_io sweepcircle_point_sets sweepcircle_warnings)
-
 # One source per kernel, so the (large) triangulation instantiations compile in parallel.
 set(_cli_sources
   sweepcircle/main.cpp

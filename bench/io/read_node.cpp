@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // How fast the .node reader is against bare std::from_chars over the same bytes (CPU seconds).
 // Build: cmake --build BUILD --target sweepcircle_io_read_bench
-// Run:   BUILD/tools/sweepcircle_io_read_bench [N] [FILE]   (writes FILE, default /tmp/sweepcircle-read-bench.node)
+// Run:   BUILD/bench/io/sweepcircle_io_read_bench [N] [FILE]   (writes FILE, default /tmp/sweepcircle-read-bench.node)
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
