@@ -29,7 +29,7 @@ if(SWEEPCIRCLE_BUILD_CAPI)
 endif()
 include(SweepcircleInstall)
 if(SWEEPCIRCLE_BUILD_TESTS OR SWEEPCIRCLE_BUILD_TOOLS OR SWEEPCIRCLE_BUILD_BENCH OR SWEEPCIRCLE_FUZZ)
-  add_subdirectory(point_sets)
+  add_subdirectory(tools/point_sets)  # beside the program, also used without it
 endif()
 if(SWEEPCIRCLE_BUILD_TOOLS)
   add_subdirectory(tools)
