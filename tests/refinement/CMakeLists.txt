@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Quality mesh generation tests (issue 11): refine() on the constrained triangulation.
 sweepcircle_add_test(refinement_test SOURCES refinement_test.cpp
   LIBS sweepcircle::triangulation sweepcircle_point_sets)
@@ -8,5 +9,5 @@ if(TARGET sweepcircle_io)
     LIBS sweepcircle::triangulation sweepcircle_io)
   target_include_directories(refinement_fixtures_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/constrained)
   target_compile_definitions(refinement_fixtures_test PRIVATE
-    SWEEPCIRCLE_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/../shared/fixtures")
+    SWEEPCIRCLE_FIXTURES_DIR="${SWEEPCIRCLE_FIXTURES_DIR}")
 endif()
