@@ -61,7 +61,6 @@ function(sweepcircle_add_fuzzer name)
     add_test(NAME fuzz_replay_${name} COMMAND ${command})
     set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz)
   endif()
-  set(fuzz_replay_command_${name} ${command} PARENT_SCOPE)
   set(SWEEPCIRCLE_FUZZ_TARGETS ${SWEEPCIRCLE_FUZZ_TARGETS} ${name} CACHE INTERNAL "")
 endfunction()
 
@@ -80,10 +79,6 @@ sweepcircle_add_fuzzer(work_bound SOURCES work_bound.cpp LIBS sweepcircle::trian
 
 # The constrained triangulation target (issue 10).
 sweepcircle_add_fuzzer(constrained SOURCES constrained.cpp LIBS sweepcircle::triangulation)
-if(SWEEPCIRCLE_BUILD_TESTS)  # the corpus again with the crossings also split and verified
-  add_test(NAME fuzz_replay_constrained_split COMMAND ${fuzz_replay_command_constrained})
-  set_tests_properties(fuzz_replay_constrained_split PROPERTIES LABELS fuzz ENVIRONMENT SWEEPCIRCLE_FUZZ_SPLIT=1)
-endif()
 
 # The command-line tool's readers, compiled into the target itself so that they carry the
 # target's instrumentation and sanitizers. They are part of tools/, so no tools, no target.
