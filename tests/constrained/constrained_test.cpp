@@ -246,17 +246,27 @@ TEST(Constrained, SplitCrossings) {
   }
 }
 
+/// `points` uniform points in the unit square and `segments` segments between random ones of
+/// them (most of them crossing), from `seed`.
+void random_crossings(std::uint64_t seed, std::size_t points, int segments, std::vector<Point2>& p,
+                      std::vector<Segment>& s) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  p.resize(points);
+  for (Point2& q : p) q = {u(rng), u(rng)};
+  s.clear();
+  for (int k = 0; k < segments; ++k)
+    s.push_back({static_cast<std::uint32_t>(rng() % p.size()), static_cast<std::uint32_t>(rng() % p.size())});
+}
+
 // Many random segments among random points, most of them crossing: split, always valid.
 TEST(Constrained, SplitManyRandomCrossings) {
   ConstrainedOptions o;
   o.crossings = sweepcircle::CrossingPolicy::split;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<Point2> p(80);
-    for (Point2& q : p) q = {u(rng), u(rng)};
+    std::vector<Point2> p;
     std::vector<Segment> s;
-    for (int k = 0; k < 40; ++k) s.push_back({static_cast<std::uint32_t>(rng() % p.size()), static_cast<std::uint32_t>(rng() % p.size())});
+    random_crossings(seed, 80, 40, p, s);
     std::string failure;
     const auto r = checked_cdt(p, s, failure, o);
     ASSERT_EQ(failure, "") << "seed " << seed << "\n" << failure;
@@ -271,12 +281,9 @@ TEST(Constrained, SplitDuplicateSegmentChangesNothing) {
   ConstrainedOptions o;
   o.crossings = sweepcircle::CrossingPolicy::split;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<Point2> p(60);
-    for (Point2& q : p) q = {u(rng), u(rng)};
+    std::vector<Point2> p;
     std::vector<Segment> s;
-    for (int k = 0; k < 30; ++k) s.push_back({static_cast<std::uint32_t>(rng() % p.size()), static_cast<std::uint32_t>(rng() % p.size())});
+    random_crossings(seed, 60, 30, p, s);
     std::vector<Segment> doubled = s;
     for (std::size_t k = 0; k < s.size(); k += 3) doubled.push_back(k % 2 ? s[k] : Segment{s[k].b, s[k].a});
     std::string failure;
