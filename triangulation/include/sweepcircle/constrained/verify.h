@@ -383,14 +383,23 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
         if (on_boundary[v]) boundary.push_back(v);
     }
     std::vector<std::uint32_t> ends;
+    // An edge and its twin are both deferred (the twin first, at a smaller index): one search.
+    std::vector<char> accepted(deferred.empty() ? 0 : E, 0);
+    const auto off_every_path = [&](std::uint32_t e) {
+      report.add(K::bad_segment_mark, "half-edge " + num(e) + " (" + num(tri[e]) + ", " + num(tri[next(e)]) +
+                                          ") does not lie on segment " + num(seg[e]) + " nor on the path of its pieces");
+    };
     for (std::uint32_t e : deferred) {
       if (on_path[e]) continue;
+      if (he[e] != none && he[e] < e) {
+        if (!accepted[he[e]]) off_every_path(e);
+        continue;
+      }
       ends.assign({r.vertex_of[segments[seg[e]].a], r.vertex_of[segments[seg[e]].b]});
       ends.insert(ends.end(), boundary.begin(), boundary.end());
-      if (!on_simple_path(ends, tri[e], tri[next(e)], start, adj, tri, local_id,
-                          [&](std::uint32_t f) { return seg[f] != none && seg[f] <= seg[e]; }))
-        report.add(K::bad_segment_mark, "half-edge " + num(e) + " (" + num(tri[e]) + ", " + num(tri[next(e)]) +
-                                            ") does not lie on segment " + num(seg[e]) + " nor on the path of its pieces");
+      accepted[e] = on_simple_path(ends, tri[e], tri[next(e)], start, adj, tri, local_id,
+                                   [&](std::uint32_t f) { return seg[f] != none && seg[f] <= seg[e]; });
+      if (!accepted[e]) off_every_path(e);
     }
   }
 
