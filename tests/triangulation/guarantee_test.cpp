@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include <sweepcircle/detail/insertion_order.h>
 #include <sweepcircle/point_sets.h>
 #include <sweepcircle/triangulation.h>
 
@@ -171,6 +172,31 @@ TEST(IncrementalOrder, WorkPerSiteStaysFlatOnAThinBoundingBox) {
     }
     previous = w;
   }
+}
+
+// The table-driven hilbert_index is a Hilbert curve: the 2^16 cells of the first and of the last
+// 256 x 256 block (the corners where the curve starts and ends) take the first and the last 2^16
+// positions, each once, and consecutive positions are neighbouring cells.
+TEST(IncrementalOrder, HilbertIndexWalksThroughNeighbouringCells) {
+  using sweepcircle::detail::hilbert_index;
+  for (const std::uint32_t x0 : {0u, 65536u - 256u}) {
+    const std::uint32_t base = x0 == 0 ? 0u : 0xffffffffu - 0xffffu;
+    std::vector<std::array<std::uint32_t, 2>> cell_at(65536, {0xffffffffu, 0xffffffffu});
+    for (std::uint32_t x = x0; x < x0 + 256; ++x)
+      for (std::uint32_t y = 0; y < 256; ++y) {
+        const std::uint32_t d = hilbert_index(x, y) - base;
+        ASSERT_LT(d, 65536u) << x << ", " << y;
+        ASSERT_EQ(cell_at[d][0], 0xffffffffu) << "position " << d << " twice";
+        cell_at[d] = {x, y};
+      }
+    for (std::uint32_t d = 0; d + 1 < 65536; ++d) {
+      const auto [x, y] = cell_at[d];
+      const auto [u, w] = cell_at[d + 1];
+      ASSERT_EQ((x > u ? x - u : u - x) + (y > w ? y - w : w - y), 1u) << "positions " << d << ", " << d + 1;
+    }
+  }
+  EXPECT_EQ(hilbert_index(0, 0), 0u);
+  EXPECT_EQ(hilbert_index(65535, 0), 0xffffffffu);
 }
 
 INSTANTIATE_TEST_SUITE_P(Outlines, HardFamily, ::testing::ValuesIn(outline_families), family_param_name);

@@ -44,14 +44,10 @@ class Delaunay {
     }
     const auto m = static_cast<std::uint32_t>(c_.pts.size());
     const auto t1 = clock::now();
-    Algorithm used = c_.options.algorithm == Algorithm::incremental ? Algorithm::incremental : Algorithm::sweep;
-    std::string reason;
+    const char* why_not_swept = incremental_reason(order, c_.options.algorithm);
+    Algorithm used = why_not_swept ? Algorithm::incremental : Algorithm::sweep;
+    std::string reason = why_not_swept ? why_not_swept : "";
     std::size_t switched_after = 0;
-    if (used == Algorithm::sweep && !order.have_pole) {
-      used = Algorithm::incremental, reason = "no double strictly inside the first triangle (no pole)";
-    } else if (used == Algorithm::sweep && !order.keys_reliable && c_.options.algorithm == Algorithm::automatic) {
-      used = Algorithm::incremental, reason = "distance keys underflow (points at wildly different scales)";
-    }
     if (used == Algorithm::incremental) {
       triangulate_incrementally(c_, m, order.orig);
     } else {

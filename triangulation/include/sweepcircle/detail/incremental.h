@@ -34,6 +34,7 @@ class IncrementalInsertion {
     auto& mesh = c_.mesh;
     std::uint32_t t = start < mesh.triangle_count() ? start : 0;
     std::uint32_t entered = none;
+    Sign side[3] = {Sign::zero, Sign::zero, Sign::zero};  // orient(edge k of t, v), last step
     for (;;) {
       c_.safety.spend(1);
       ++c_.work;
@@ -41,9 +42,15 @@ class IncrementalInsertion {
       const std::uint32_t first = rng_.below(3);
       bool moved = false;
       for (std::uint32_t i = 0; i < 3; ++i) {
-        const std::uint32_t e = 3 * t + (first + i) % 3;
-        if (e == entered) continue;
-        if (c_.orient(mesh.tri[e], mesh.tri[next_halfedge(e)], v) == Sign::negative) {
+        const std::uint32_t k = (first + i) % 3, e = 3 * t + k;
+        if (e == entered) {
+          // v is strictly on this side: its twin had v strictly beyond. An inexact kernel's
+          // orient of the reversed edge may disagree: test it again then.
+          side[k] = Context<Kernel, kStats>::exact ? Sign::positive : c_.orient(mesh.tri[e], mesh.tri[next_halfedge(e)], v);
+          continue;
+        }
+        side[k] = c_.orient(mesh.tri[e], mesh.tri[next_halfedge(e)], v);
+        if (side[k] == Sign::negative) {
           if (mesh.half[e] == none) {
             insert_outside(v, e);
             return;
@@ -61,10 +68,8 @@ class IncrementalInsertion {
     int zeros = 0;
     std::uint32_t on_edge = none;
     for (std::uint32_t k = 0; k < 3; ++k) {
-      const std::uint32_t e = 3 * t + k;
-      const Sign o = c_.orient(mesh.tri[e], mesh.tri[next_halfedge(e)], v);
-      if (o == Sign::negative) throw_inconsistent();
-      if (o == Sign::zero) ++zeros, on_edge = e;
+      if (side[k] == Sign::negative) throw_inconsistent();
+      if (side[k] == Sign::zero) ++zeros, on_edge = 3 * t + k;
     }
     if (zeros >= 2) {
       if constexpr (Context<Kernel, kStats>::exact) throw std::logic_error("sweepcircle: a merged duplicate reached insertion");
@@ -162,7 +167,7 @@ class IncrementalInsertion {
 /// permuted alike), so that consecutive insertions touch neighbouring memory.
 template <class Kernel, bool kStats, class Orig>
 void renumber_in_brio_order(Context<Kernel, kStats>& c, std::uint32_t first, std::uint32_t m, Orig& orig) {
-  const std::vector<std::uint32_t> order = brio_order(c.pts.data(), first, m);
+  const huge_vector<std::uint32_t> order = brio_order(c.pts.data(), first, m);
   huge_vector<Point2> pts;
   pts.reserve(m);
   Orig renumbered;

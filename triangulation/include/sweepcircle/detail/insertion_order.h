@@ -27,6 +27,8 @@
 
 #include <sweepcircle/types.h>
 
+#include "huge_pages.h"
+
 namespace sweepcircle {
 namespace detail {
 
@@ -90,16 +92,47 @@ void hilbert_sort(HilbertItem* begin, HilbertItem* end) {
   hilbert_sort<!XFirst, !UpX, !UpY>(m3, end);
 }
 
+/// The Hilbert curve as a finite-state machine. Level by level from the top bit, a cell's two
+/// bits (rx, ry) pick its quadrant; the quadrant's digit along the curve is (3 * rx) ^ ry, and
+/// the sub-curve inside quadrants with ry = 0 is transposed (and, when rx = 1, also reflected in
+/// both axes), which changes how the lower bits are read. The state is that transform: bit 0,
+/// both axes complemented; bit 1, axes swapped (the two commute).
+struct HilbertStep {
+  std::uint32_t digit, state;
+};
+constexpr HilbertStep hilbert_step(std::uint32_t state, std::uint32_t x_bit, std::uint32_t y_bit) noexcept {
+  const std::uint32_t flip = state & 1u, swap = state >> 1;
+  const std::uint32_t rx = (swap ? y_bit : x_bit) ^ flip, ry = (swap ? x_bit : y_bit) ^ flip;
+  const std::uint32_t next = ry ? state : (state ^ rx) ^ 2u;
+  return {(3 * rx) ^ ry, next};
+}
+
+/// hilbert_step applied to four levels at once: entry [state << 8 | x nibble << 4 | y nibble]
+/// holds the four digits (8 bits) and the state after them (bits 8-9). 2 KiB, so one lookup per
+/// four levels and no data-dependent branches.
+struct HilbertTable {
+  std::uint16_t entry[4 * 256];
+  constexpr HilbertTable() : entry() {
+    for (std::uint32_t i = 0; i < 4 * 256; ++i) {
+      std::uint32_t state = i >> 8, digits = 0;
+      for (std::uint32_t level = 4; level-- > 0;) {
+        const HilbertStep s = hilbert_step(state, (i >> (4 + level)) & 1u, (i >> level) & 1u);
+        digits = digits << 2 | s.digit;
+        state = s.state;
+      }
+      entry[i] = static_cast<std::uint16_t>(state << 8 | digits);
+    }
+  }
+};
+inline constexpr HilbertTable hilbert_table{};
+
 /// The cell's position along the Hilbert curve through the 2^16 x 2^16 grid (x, y < 2^16).
 inline std::uint32_t hilbert_index(std::uint32_t x, std::uint32_t y) noexcept {
-  std::uint32_t d = 0;
-  for (std::uint32_t s = 1u << 15; s > 0; s >>= 1) {
-    const std::uint32_t rx = (x & s) ? 1u : 0u, ry = (y & s) ? 1u : 0u;
-    d += s * s * ((3 * rx) ^ ry);
-    if (ry == 0) {  // the quadrant's curve is reflected and/or transposed
-      if (rx == 1) x = 0xffffu - x, y = 0xffffu - y;
-      std::swap(x, y);
-    }
+  std::uint32_t d = 0, state = 0;
+  for (int shift = 12; shift >= 0; shift -= 4) {
+    const std::uint32_t e = hilbert_table.entry[state << 8 | ((x >> shift) & 15u) << 4 | ((y >> shift) & 15u)];
+    d = d << 8 | (e & 0xffu);
+    state = e >> 8;
   }
   return d;
 }
@@ -109,7 +142,7 @@ inline std::uint32_t hilbert_index(std::uint32_t x, std::uint32_t y) noexcept {
 /// box, recursively, and below max_depth levels by median splits (hilbert_sort).
 /// keys/scratch: reused buffers.
 inline void hilbert_order(const Point2* pts, std::uint32_t* begin, std::uint32_t* end,
-                          std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& scratch, int depth = 0) {
+                          huge_vector<std::uint64_t>& keys, huge_vector<std::uint64_t>& scratch, int depth = 0) {
   constexpr int max_depth = 6;
   if (end - begin <= hilbert_leaf) return;
   const std::size_t n = static_cast<std::size_t>(end - begin);
@@ -137,27 +170,31 @@ inline void hilbert_order(const Point2* pts, std::uint32_t* begin, std::uint32_t
     const double t = std::isfinite(f) ? offset * f : offset / width * 65535.0;
     return t >= 65535.0 ? 65535u : t > 0 ? static_cast<std::uint32_t>(t) : 0u;
   };
+  // Key: curve position above, position in [begin, end) below, so equal cells keep their order.
   keys.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Point2& p = pts[begin[i]];
     keys[i] = std::uint64_t{hilbert_index(cell(0.5 * p.x - hx, wx), cell(0.5 * p.y - hy, wy))} << 32 | i;
   }
-  if (n < 65536) {
+  if (n < 2048) {
     std::sort(keys.begin(), keys.end());
-  } else {  // LSD radix sort on the 32-bit key, two 16-bit digits (stable: i breaks ties)
-    std::vector<std::uint64_t> tmp(n);
-    std::vector<std::uint32_t> bucket(65536);
-    for (int shift : {32, 48}) {
-      std::fill(bucket.begin(), bucket.end(), 0u);
-      for (std::uint64_t k : keys) ++bucket[(k >> shift) & 0xffffu];
+  } else {  // LSD radix sort on the curve position, three 11-bit digits: 2048 buckets stay in cache
+    constexpr int digit_bits = 11;
+    constexpr std::uint32_t digit_mask = (1u << digit_bits) - 1;
+    std::uint32_t count[3][1u << digit_bits] = {};
+    for (std::uint64_t key : keys)
+      for (int k = 0; k < 3; ++k) ++count[k][(key >> (32 + digit_bits * k)) & digit_mask];
+    scratch.resize(n);
+    for (int k = 0; k < 3; ++k) {
       std::uint32_t sum = 0;
-      for (std::uint32_t& b : bucket) sum += b, b = sum - b;
-      for (std::uint64_t k : keys) tmp[bucket[(k >> shift) & 0xffffu]++] = k;
-      keys.swap(tmp);
+      for (std::uint32_t& b : count[k]) sum += b, b = sum - b;
+      const int shift = 32 + digit_bits * k;
+      for (std::uint64_t key : keys) scratch[count[k][(key >> shift) & digit_mask]++] = key;
+      keys.swap(scratch);
     }
   }
   scratch.assign(begin, end);
-  for (std::size_t i = 0; i < n; ++i) begin[i] = scratch[keys[i] & 0xffffffffu];
+  for (std::size_t i = 0; i < n; ++i) begin[i] = static_cast<std::uint32_t>(scratch[keys[i] & 0xffffffffu]);
   // Cells of many sites, inside their own bounding boxes (the buffers are reused below).
   std::vector<std::pair<std::size_t, std::size_t>> crowded;
   for (std::size_t i = 0; i < n;) {
@@ -173,13 +210,13 @@ inline void hilbert_order(const Point2* pts, std::uint32_t* begin, std::uint32_t
 /// probability 1/2, the one before with 1/4, and so on (the number of trailing one bits of a
 /// random word, capped); the sites in Hilbert order (hilbert_order) are then dealt to their
 /// rounds by a counting pass, first round first. No random-access shuffle.
-inline std::vector<std::uint32_t> brio_order(const Point2* pts, std::uint32_t first, std::uint32_t last,
+inline huge_vector<std::uint32_t> brio_order(const Point2* pts, std::uint32_t first, std::uint32_t last,
                                              std::uint64_t seed = brio_seed) {
   const std::size_t count = last - first;
   int rounds = 1;  // the first round holds about 64 sites, each later one twice the one before
   while ((std::size_t{64} << (rounds - 1)) < count && rounds < 40) ++rounds;
   SplitMix64 rng{seed};
-  std::vector<std::uint8_t> round_of(count);
+  huge_vector<std::uint8_t> round_of(count);
   std::vector<std::size_t> start(static_cast<std::size_t>(rounds) + 1, 0);
   for (std::size_t i = 0; i < count; ++i) {
     std::uint64_t bits = rng.next();
@@ -190,14 +227,13 @@ inline std::vector<std::uint32_t> brio_order(const Point2* pts, std::uint32_t fi
     ++start[static_cast<std::size_t>(r) + 1];
   }
   for (int r = 0; r < rounds; ++r) start[static_cast<std::size_t>(r) + 1] += start[static_cast<std::size_t>(r)];
-  std::vector<std::uint32_t> curve(count);
+  huge_vector<std::uint32_t> curve(count);
   for (std::size_t i = 0; i < count; ++i) curve[i] = first + static_cast<std::uint32_t>(i);
   {
-    std::vector<std::uint64_t> keys;
-    std::vector<std::uint32_t> scratch;
+    huge_vector<std::uint64_t> keys, scratch;
     hilbert_order(pts, curve.data(), curve.data() + count, keys, scratch);
   }
-  std::vector<std::uint32_t> order(count);
+  huge_vector<std::uint32_t> order(count);
   std::vector<std::size_t> fill(start.begin(), start.end() - 1);
   for (std::uint32_t v : curve) order[fill[round_of[v - first]]++] = v;
   return order;

@@ -152,7 +152,13 @@ void merge_duplicates(const Point2* points, const Keys& keys, Indices& idx,
                              std::vector<std::pair<std::uint32_t, std::uint32_t>>& duplicates) {
   const std::size_t n = idx.size();
   std::size_t out = 0;
-  std::vector<std::uint32_t> run;
+  // A run's points are copied beside their indices: the sort then reads them in place, not
+  // through idx (runs can hold most of the input when the keys underflow).
+  struct Site {
+    Point2 p;
+    std::uint32_t index;
+  };
+  std::vector<Site> run;
   for (std::size_t i = 0; i < n;) {
     std::size_t j = i + 1;
     while (j < n && keys[j] == keys[i]) ++j;
@@ -160,17 +166,18 @@ void merge_duplicates(const Point2* points, const Keys& keys, Indices& idx,
       idx[out++] = idx[i];
     } else {
       // Sort the run by (x, y, index): duplicates become adjacent, the smallest index first.
-      run.assign(idx.begin() + static_cast<std::ptrdiff_t>(i), idx.begin() + static_cast<std::ptrdiff_t>(j));
-      std::sort(run.begin(), run.end(), [points](std::uint32_t a, std::uint32_t b) {
-        if (lexicographically_less(points[a], points[b])) return true;
-        if (lexicographically_less(points[b], points[a])) return false;
-        return a < b;
+      run.clear();
+      for (std::size_t k = i; k < j; ++k) run.push_back({points[idx[k]], idx[k]});
+      std::sort(run.begin(), run.end(), [](const Site& a, const Site& b) {
+        if (lexicographically_less(a.p, b.p)) return true;
+        if (lexicographically_less(b.p, a.p)) return false;
+        return a.index < b.index;
       });
       for (std::size_t r = 0; r < run.size();) {
         std::size_t s = r + 1;
-        while (s < run.size() && points[run[s]] == points[run[r]]) ++s;
-        for (std::size_t t = r + 1; t < s; ++t) duplicates.emplace_back(run[t], run[r]);
-        idx[out++] = run[r];
+        while (s < run.size() && run[s].p == run[r].p) ++s;
+        for (std::size_t t = r + 1; t < s; ++t) duplicates.emplace_back(run[t].index, run[r].index);
+        idx[out++] = run[r].index;
         r = s;
       }
     }
@@ -194,6 +201,26 @@ struct SweepOrder {
   huge_vector<std::uint32_t> orig;  ///< sweep index -> input index
   std::vector<std::pair<std::uint32_t, std::uint32_t>> duplicates;  ///< (input index, its vertex)
 };
+
+/// Why the incremental insertion, not the sweep, triangulates an order under `requested`: null
+/// when the sweep runs, "" when the incremental insertion was asked for, else the reason.
+inline const char* incremental_reason(const SweepOrder& o, Algorithm requested) {
+  if (requested == Algorithm::incremental) return "";
+  if (!o.have_pole) return "no double strictly inside the first triangle (no pole)";
+  if (!o.keys_reliable && requested == Algorithm::automatic)
+    return "distance keys underflow (points at wildly different scales)";
+  return nullptr;
+}
+
+/// A key for merging duplicates only (no sweep follows): a mix of the coordinates' bits, equal
+/// for equal points (-0 and +0 alike), below 2^63 as radix_sort needs. Spreads the sites where
+/// distance keys would tie in long runs (underflow, lattices) that merge_duplicates must sort.
+inline std::uint64_t coordinate_hash(const Point2& p) {
+  std::uint64_t z = key_bits(p.x == 0 ? 0.0 : p.x) * 0x9e3779b97f4a7c15u ^ key_bits(p.y == 0 ? 0.0 : p.y);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+  return (z ^ (z >> 31)) >> 1;
+}
 
 /// Chooses the first triangle and the pole, computes and sorts the keys, merges duplicates and
 /// fills c.pts in sweep order. Counts its exact tests in c.
@@ -239,7 +266,8 @@ class SweepOrderBuilder {
     }
     if (s2 == none) return o.degenerate = true, o;
 
-    // Keys: squared distance from the pole, radix sorted; duplicates merged.
+    // Keys: squared distance from the pole, radix sorted; duplicates merged. When no sweep
+    // follows, the order only has to bring duplicates together: coordinate hashes then.
     o.frame = Frame::fit(xmin, ymin, xmax, ymax);
     o.frame.set_origin(o.pole);
     huge_vector<std::uint32_t> order;
@@ -254,6 +282,8 @@ class SweepOrderBuilder {
         order[i] = static_cast<std::uint32_t>(i);
         if (keys[i] < tiny && !(in_[i] == o.pole)) o.keys_reliable = false;
       }
+      if (incremental_reason(o, c_.options.algorithm) != nullptr)
+        for (std::size_t i = 0; i < n_; ++i) keys[i] = coordinate_hash(in_[i]);
       radix_sort(keys, order);
       merge_duplicates(in_, keys, order, o.duplicates);
     }
