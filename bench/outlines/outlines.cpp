@@ -61,7 +61,8 @@ const char* path_name(sweepcircle::Algorithm a) {
 int main(int argc, char** argv) try {
   std::vector<std::string> families = {"square_outline", "two_squares", "rectangle_outline", "circles",
                                        "footprints",     "contours",    "boundary",          "nearly_collinear",
-                                       "ulp_lattice",    "subnormal_lattice", "far_point", "uniform"};
+                                       "ulp_lattice",    "subnormal_lattice", "far_point", "uniform",
+                                       "gaussian",       "clusters"};
   std::vector<std::size_t> sizes = {10000, 100000, 1000000};
   int reps = 3;
   std::string out_file;

@@ -198,6 +198,8 @@ inline void put_stats(const Stats& st, Out& out, const std::string& frontier_fil
   out["st_basin_triangles"] = static_cast<double>(st.basin_triangles);
   out["st_final_triangles"] = static_cast<double>(st.finalization_triangles);
   out["st_hash"] = static_cast<double>(st.hash_size);
+  out["st_incremental"] = st.algorithm_used == Algorithm::incremental ? 1 : 0;
+  out["st_switched"] = static_cast<double>(st.switched_after_sites);
   out["st_sec_init"] = st.seconds_initialization;
   out["st_sec_tri"] = st.seconds_triangulation;
   out["st_sec_fin"] = st.seconds_finalization;

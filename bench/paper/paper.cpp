@@ -4,7 +4,8 @@
 //
 //   sweepcircle_paper [--quick] [--out DIR] [--sections LIST] [--sizes LIST] [--reps N]
 //                     [--growth-max N] [--exact-max N] [--exact-reps N] [--stats-n N] [--grid-n N]
-//                     [--k-sizes LIST] [--frontier-n N] [--boundary-max N] [--timeout SECONDS]
+//                     [--k-sizes LIST] [--frontier-n N] [--boundary-max N] [--table4-sizes LIST]
+//                     [--timeout SECONDS]
 //   sweepcircle_paper --child key=value ...      (one measured run; used internally)
 //
 // Every measured run is a fresh child process (this program re-executed with --child), so the
@@ -19,6 +20,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -41,7 +43,7 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Configuration
 
-const std::vector<std::string> all_sections = {"table1", "table2", "table3", "counts",
+const std::vector<std::string> all_sections = {"table1", "table2", "table3", "table4", "counts",
                                                "ksweep", "frontier", "growth"};
 
 struct Config {
@@ -57,9 +59,11 @@ struct Config {
   std::size_t grid_n = 1000000;
   std::vector<std::size_t> k_sizes = {100000, 500000, 1000000};
   std::size_t frontier_n = std::size_t{1} << 20;
-  /// The boundary sets are far slower per point (see the results); the paper's Table 4 stops at
-  /// 501 027 points, so they are measured up to this size.
-  std::size_t boundary_max = 500000;
+  /// The largest boundary set in Tables 1 and 3 (no cap by default: with the guarantee they are
+  /// no slower per point than the other families).
+  std::size_t boundary_max = 10000000;
+  /// Table 4: the paper's five sizes, then on to 4e6.
+  std::vector<std::size_t> table4_sizes = {102213, 150763, 259607, 376908, 501027, 1000000, 2000000, 4000000};
   unsigned timeout = 900;
 };
 
@@ -96,6 +100,7 @@ Config parse_config(int argc, char** argv) {
     c.sizes = {2000, 10000};
     c.reps = 2;
     c.growth_max = 30000;
+    c.table4_sizes = {2000, 10000};
     c.exact_max = 10000;
     c.stats_n = 10000;
     c.grid_n = 900;  // a 30 x 30 grid
@@ -127,6 +132,7 @@ Config parse_config(int argc, char** argv) {
     else if (a[i] == "--k-sizes") c.k_sizes = parse_counts(value());
     else if (a[i] == "--frontier-n") c.frontier_n = parse_count(value());
     else if (a[i] == "--boundary-max") c.boundary_max = parse_count(value());
+    else if (a[i] == "--table4-sizes") c.table4_sizes = parse_counts(value());
     else if (a[i] == "--timeout") c.timeout = static_cast<unsigned>(parse_count(value()));
     else throw std::invalid_argument("unknown option '" + a[i] + "'");
   }
@@ -487,6 +493,64 @@ class Paper {
       md += table(head, rows);
     }
     check_triangle_counts("table1");
+    end();
+  }
+
+  /// Table 4 on its own: the boundary sets at the paper's sizes and beyond, beside CGAL and the
+  /// paper's own CPU times (its machine, its CGAL), with the path the guarantee took.
+  void table4() {
+    const std::vector<std::string> algos = {"adaptive", "float", "cgal"};
+    begin("Table 4: boundary point sets at the paper's sizes and on to " + with_commas(c_.table4_sizes.back()));
+    for (std::size_t n : c_.table4_sizes) {
+      for (int rep = 0; rep < c_.reps; ++rep)
+        for (std::size_t j = 0; j < algos.size(); ++j) {
+          const std::string& algo = algos[(j + static_cast<std::size_t>(rep)) % algos.size()];
+          Spec s = spec(algo, "boundary", n, rep);
+          s.verify = rep == 0 && algo != "cgal";
+          r_.run("table4", rep, s);
+        }
+      Spec s = spec("adaptive", "boundary", n, 0);
+      s.stats = true;
+      r_.run("table4-stats", 0, s);
+    }
+    // The paper's Table 4 (CPU s on its machine): n, CGAL, SC.
+    const std::vector<std::array<double, 3>> paper = {
+        {102213, 4.48, 0.38}, {150763, 8.03, 0.54}, {259607, 18.5, 1.12}, {376908, 32, 1.69}, {501027, 57, 2.03}};
+    md += "CPU seconds (median (min–max) of " + std::to_string(c_.reps) +
+          " point sets, seeds 1.." + std::to_string(c_.reps) +
+          ", each run in a fresh process) and CPU ns per point; work per site and the path from one "
+          "run with statistics (seed 1). The paper's columns are its own CPU seconds on its 2011 "
+          "machine and CGAL version: compare the ratios, not the seconds.\n\n";
+    std::vector<std::vector<std::string>> rows;
+    DataFile dat(c_.out + "/table4.dat", "# n adaptive_cpu_ns_per_pt float_cpu_ns_per_pt cgal_cpu_ns_per_pt");
+    for (std::size_t n : c_.table4_sizes) {
+      const Summary a = summarize(select(r_, match("table4", "adaptive", "boundary", n)), "cpu");
+      const Summary f = summarize(select(r_, match("table4", "float", "boundary", n)), "cpu");
+      const Summary g = summarize(select(r_, match("table4", "cgal", "boundary", n)), "cpu");
+      const auto st = select(r_, match("table4-stats", "adaptive", "boundary", n));
+      std::string work = "—", path = "—";
+      if (!st.empty() && st[0]->result.ok) {
+        const Result& r = st[0]->result;
+        const double sites = r.get("st_sites");
+        work = fixed(r.get("st_incircle") / sites, 2) + " / " + fixed(r.get("st_flips") / sites, 2);
+        path = r.get("st_incremental") == 0 ? "sweep"
+               : r.get("st_switched") > 0   ? "incremental after " + with_commas(static_cast<std::size_t>(r.get("st_switched")))
+                                            : "incremental";
+      }
+      std::string paper_cgal = "—", paper_sc = "—", paper_ratio = "—";
+      for (const auto& row : paper)
+        if (static_cast<std::size_t>(row[0]) == n)
+          paper_cgal = fmt(row[1]), paper_sc = fmt(row[2]), paper_ratio = fixed(row[1] / row[2], 1);
+      const double per = 1e9 / static_cast<double>(n);
+      rows.push_back({with_commas(n), cell(a), fixed(a.median * per, 0), cell(f), cell(g), fixed(g.median * per, 0),
+                      fixed(g.median / a.median, 2), work, path, paper_cgal, paper_sc, paper_ratio});
+      dat.row() << n << ' ' << a.median * per << ' ' << f.median * per << ' ' << g.median * per << '\n';
+    }
+    md += table({"n", "sweepcircle CPU s", "ns/pt", "float kernel CPU s", "CGAL CPU s", "CGAL ns/pt",
+                 "CGAL ÷ sweepcircle", "in-circle / flips per site", "path", "paper: CGAL s", "paper: SC s",
+                 "paper: CGAL ÷ SC"},
+                rows);
+    check_triangle_counts("table4");
     end();
   }
 
@@ -964,6 +1028,7 @@ int driver(int argc, char** argv) {
   using Section = void (Paper::*)();
   const std::pair<const char*, Section> sections[] = {
       {"table1", &Paper::table1}, {"table2", &Paper::table2},     {"table3", &Paper::table3},
+      {"table4", &Paper::table4},
       {"counts", &Paper::counts}, {"ksweep", &Paper::ksweep},     {"frontier", &Paper::frontier},
       {"growth", &Paper::growth}};
   try {
