@@ -202,6 +202,24 @@ TEST(IncrementalOrder, HilbertIndexWalksThroughNeighbouringCells) {
 INSTANTIATE_TEST_SUITE_P(Outlines, HardFamily, ::testing::ValuesIn(outline_families), family_param_name);
 INSTANTIATE_TEST_SUITE_P(PoleLess, HardFamily, ::testing::ValuesIn(poleless_families), family_param_name);
 
+// ---- the first triangle ------------------------------------------------------------------------
+
+// The clusters family often has its bounding-box centre in a void between clusters, so the
+// first triangle around it reaches across to other clusters. Swept from there, the sites nearer
+// than its corners fell under the frontier's first edges and were deferred (seed 3 at 1e5: a
+// quarter of them, 10.9 walk steps per site; seed 2 at 1e6 tripped the budget after 8,995 sites).
+// The seeds then come from the point nearest the centre instead: the paper's families are swept
+// with nothing deferred.
+TEST(FirstTriangle, ClustersAroundAVoidAreSweptWithoutDeferredSites) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {  // not scaled: the effect needs the clusters' size
+    const auto p = sweepcircle::point_sets::generate(Family::clusters, 100000, seed);
+    const Triangulation t = checked(p, Algorithm::automatic, true);
+    EXPECT_EQ(t.stats.algorithm_used, Algorithm::sweep) << "seed " << seed << ": " << t.stats.switch_reason;
+    EXPECT_LE(double(t.stats.deferred_sites), 0.001 * double(t.stats.sites)) << "seed " << seed;
+    EXPECT_LE(double(t.stats.incircle_tests) / double(t.stats.sites), 5.0) << "seed " << seed;
+  }
+}
+
 // ---- which path ran, and why ----------------------------------------------------------------
 
 TEST(Guarantee, StatsSayWhichPathRanAndWhy) {

@@ -239,11 +239,14 @@ class SweepOrderBuilder {
       ymin = std::min(ymin, in_[i].y);
       ymax = std::max(ymax, in_[i].y);
     }
-    // The paper's pole: the bounding-box centre C, inside a first triangle of three points
-    // near it (centred_seeds). When C is not strictly inside any such triangle found (C outside
-    // the hull, on an input point, ...): the point nearest C, its nearest neighbour, and the
-    // point making the smallest circumcircle with them (non-collinear by exact orient2d), with
-    // a pole inside that triangle.
+    // The paper's pole: the bounding-box centre C, inside a first triangle of three points near
+    // it (centred_seeds). When C is not strictly inside any such triangle found (C outside
+    // the hull, on an input point, ...), or its corners lie beyond many sites (C in a void
+    // between clusters: the frontier's first edges reach far past the sweep circle, and every
+    // site swept under them is deferred after a failed search): the point nearest C, its
+    // nearest neighbour, and the point making the smallest
+    // circumcircle with them (non-collinear by exact orient2d), with a pole inside that
+    // triangle -- or, when that triangle has no pole, C's triangle after all.
     const Point2 centre{xmin * 0.5 + xmax * 0.5, ymin * 0.5 + ymax * 0.5};
     Frame box = Frame::fit(xmin, ymin, xmax, ymax);
     box.set_origin(centre);
@@ -254,7 +257,8 @@ class SweepOrderBuilder {
       if (d < best) best = d, s0 = static_cast<std::uint32_t>(i);
     }
     std::uint32_t s2 = none;
-    if (centred_seeds(box, centre, s0, s2)) {
+    const bool centred = centred_seeds(box, centre, s0, s2);
+    if (centred && !corners_beyond_many_sites(box, s0, seed1_, s2)) {
       o.pole = centre, o.have_pole = true;
     } else if (const std::uint32_t s1 = nearest_other(s0, box); s1 != none) {
       // A frame at s0 whose unit is |s1 - s0|, so that the circumradii of the candidates near
@@ -262,7 +266,9 @@ class SweepOrderBuilder {
       const Point2 a = in_[s0], b = in_[s1];
       Frame local = Frame::fit(std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y));
       local.set_origin(a);
+      const std::uint32_t centred1 = seed1_, centred2 = s2;
       s2 = third_seed(local, s0, s1, o);
+      if (centred && !o.have_pole) seed1_ = centred1, s2 = centred2, o.pole = centre, o.have_pole = true;
     }
     if (s2 == none) return o.degenerate = true, o;
 
@@ -428,6 +434,19 @@ class SweepOrderBuilder {
     if (c_.orient(a, b, c) == Sign::negative) std::swap(b, c);
     o.have_pole = find_pole(a, b, c, o.pole, search ? 8 : 0);
     return o.have_pole;
+  }
+
+  /// Whether more than a few sites are clearly nearer the centre (f's origin) than the farthest
+  /// of the seeds a, b, c: the sweep reaches them before the first triangle's corners. "Clearly":
+  /// by more than a relative 2^-20, so points of one circle (cocircular up to rounding) do not
+  /// count. A hint only: either choice of seeds gives the same triangles.
+  bool corners_beyond_many_sites(const Frame& f, std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    constexpr std::size_t few = 64;
+    const double reach = std::max({f.squared_distance(in_[a]), f.squared_distance(in_[b]), f.squared_distance(in_[c])});
+    const double clearly = reach * (1 - 0x1p-20);
+    std::size_t nearer = 0;
+    for (std::size_t i = 0; i < n_; ++i) nearer += f.squared_distance(in_[i]) < clearly;
+    return nearer > few + 2;  // two of the seeds may be among them
   }
 
   bool strictly_inside(const Point2& a, const Point2& b, const Point2& c, const Point2& p) {
