@@ -77,6 +77,33 @@ inline std::array<double, 3> angles(const Point2& a, const Point2& b, const Poin
   return {at(pa, pb, pc), at(pb, pc, pa), at(pc, pa, pb)};
 }
 
+/// What the quality bounds look at, from one set of differences: the squared sine of the
+/// triangle's smallest angle (the angle between its two longest edges: sin = |cross| / (product of
+/// their lengths); no trigonometry) and its area (as area() below). Differences outside
+/// [2^-400, 2^400] are first scaled by a power of two (ScaledFrame), so nothing over- or underflows.
+struct Shape {
+  double sin2_min_angle, area;
+};
+/// u = b - a and v = c - a, scaled by 2^-exponent when outside [2^-400, 2^400] (else exponent 0).
+inline int edge_vectors(const Point2& a, const Point2& b, const Point2& c, Point2& u, Point2& v) {
+  u = {b.x - a.x, b.y - a.y}, v = {c.x - a.x, c.y - a.y};
+  const double big = std::max({std::abs(u.x), std::abs(u.y), std::abs(v.x), std::abs(v.y)});
+  if (big > 0x1p-400 && big < 0x1p400) return 0;
+  const ScaledFrame f = ScaledFrame::around<2>(a, {b, c});
+  u = f.to_frame(b), v = f.to_frame(c);
+  return f.exponent;
+}
+
+inline Shape shape(const Point2& a, const Point2& b, const Point2& c) {
+  Point2 u, v;
+  const int exponent = edge_vectors(a, b, c, u, v);
+  const Point2 w{v.x - u.x, v.y - u.y};
+  const double lu = dot(u, u), lv = dot(v, v), lw = dot(w, w), cr = cross(u, v);
+  const double product = lu <= lv && lu <= lw ? lv * lw : lv <= lw ? lu * lw : lu * lv;
+  const double half = 0.5 * std::abs(cr);
+  return {product > 0 ? cr * cr / product : 0, exponent == 0 ? half : std::ldexp(half, 2 * exponent)};
+}
+
 /// The area of triangle a, b, c (infinite when it exceeds DBL_MAX).
 inline double area(const Point2& a, const Point2& b, const Point2& c) {
   const ScaledFrame f = ScaledFrame::around<2>(a, {b, c});

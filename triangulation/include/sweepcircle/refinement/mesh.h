@@ -81,6 +81,7 @@ class RefinementMesh {
               bool grow = true) {
     cavity_.clear();
     boundary_.clear();
+    grown_ = grow;
     if (++generation_ == 0) {
       std::fill(in_cavity_.begin(), in_cavity_.end(), 0u);
       generation_ = 1;
@@ -175,7 +176,9 @@ class RefinementMesh {
       if (vertex(3 * t) == split_u || vertex(3 * t) == split_w) r_.segment_of[3 * t + 2] = mark;
     }
     for (const std::uint32_t t : fresh_) starting_at_[vertex(3 * t)] = none;
-    legalize();
+    // A grown cavity of a point off every subsegment is exact Bowyer-Watson: its fan is
+    // constrained Delaunay already (every triangle whose circle holds x was in the cavity).
+    if (split != none || !grown_) legalize();
     return v;
   }
 
@@ -251,6 +254,7 @@ class RefinementMesh {
   std::vector<std::uint32_t> cavity_, boundary_, starts_, stack_, fresh_, in_cavity_, starting_at_;
   std::vector<Outer> outer_;
   std::uint32_t generation_ = 0;
+  bool grown_ = true;  // whether the last cavity() grew by in-circle tests
 };
 
 }  // namespace refinement_detail

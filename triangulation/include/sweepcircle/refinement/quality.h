@@ -31,38 +31,75 @@ struct Defect {
   bool any() const { return angle || area; }
 };
 
+/// The angle bound as defect() compares it: its squared sine (the smallest angle of a triangle
+/// is at most 60 degrees, where the sine still grows), 0 for no bound.
+inline double min_angle_sin2(const RefineOptions& options) {
+  if (!(options.min_angle_degrees > 0)) return 0;
+  const double s = std::sin(std::min(options.min_angle_degrees, 90.0) / degrees_per_radian);
+  return s * s;
+}
+
+/// sin2_bound: min_angle_sin2(options), computed once by the caller.
 inline Defect defect(const ConstrainedTriangulation& r, const ConstrainedOptions& domain,
-                     const RefineOptions& options, std::size_t t) {
+                     const RefineOptions& options, std::size_t t, double sin2_bound) {
   const Point2 &a = r.vertices[r.triangles[3 * t]], &b = r.vertices[r.triangles[3 * t + 1]],
                &c = r.vertices[r.triangles[3 * t + 2]];
-  const std::array<double, 3> at = angles(a, b, c);
+  const Shape s = shape(a, b, c);
   Defect d;
-  d.angle = *std::min_element(at.begin(), at.end()) * degrees_per_radian < options.min_angle_degrees;
-  d.area = area(a, b, c) > area_bound(r, domain, options, t);
+  d.angle = s.sin2_min_angle < sin2_bound;
+  d.area = s.area > area_bound(r, domain, options, t);
   return d;
+}
+
+inline Defect defect(const ConstrainedTriangulation& r, const ConstrainedOptions& domain,
+                     const RefineOptions& options, std::size_t t) {
+  return defect(r, domain, options, t, min_angle_sin2(options));
 }
 
 }  // namespace refinement_detail
 
 /// Fills the angle and area figures of `stats` from the mesh (refine() calls it at the end).
+/// No trigonometry per angle: an angle's bin and rank come from its signed squared cosine
+/// (dot |dot| / lengths^2, which falls as the angle grows); atan2 runs only for the smallest and
+/// the largest angle.
 inline void measure_quality(const ConstrainedTriangulation& r, RefineStats& stats) {
   using namespace refinement_detail;
   stats.angle_histogram.fill(0);
-  stats.min_angle = stats.min_area = HUGE_VAL;
-  stats.max_angle = stats.max_area = -HUGE_VAL;
+  stats.min_area = HUGE_VAL;
+  stats.max_area = -HUGE_VAL;
+  // bound[j]: the key of j * 10 degrees; an angle with key k is in bin #{j in 1..17: k <= bound[j]}.
+  std::array<double, 18> bound{};
+  for (std::size_t j = 1; j < 18; ++j) {
+    const double c = std::cos(static_cast<double>(10 * j) / degrees_per_radian);
+    bound[j] = c * std::abs(c);
+  }
+  double smallest_key = HUGE_VAL, largest_key = -HUGE_VAL;  // of the largest and smallest angles
+  std::array<double, 2> smallest{0, 1}, largest{0, 1};      // their (|cross|, dot)
   for (std::size_t t = 0; t < r.triangle_count(); ++t) {
     const Point2 &a = r.vertices[r.triangles[3 * t]], &b = r.vertices[r.triangles[3 * t + 1]],
                  &c = r.vertices[r.triangles[3 * t + 2]];
-    for (const double angle : angles(a, b, c)) {
-      const double deg = angle * degrees_per_radian;
-      stats.min_angle = std::min(stats.min_angle, deg);
-      stats.max_angle = std::max(stats.max_angle, deg);
-      stats.angle_histogram[std::min<std::size_t>(17, static_cast<std::size_t>(std::max(0.0, deg) / 10))]++;
+    Point2 u, v;
+    const int exponent = edge_vectors(a, b, c, u, v);
+    const Point2 w{v.x - u.x, v.y - u.y};
+    const double cr = std::abs(cross(u, v));
+    // The angles at a (u, v), b (-u, w) and c (-v, -w).
+    const double dots[3] = {dot(u, v), -dot(u, w), dot(v, w)};
+    const double lu = dot(u, u), lv = dot(v, v), lw = dot(w, w);
+    const double lengths[3] = {lu * lv, lu * lw, lv * lw};
+    for (int k = 0; k < 3; ++k) {
+      const double key = lengths[k] > 0 ? dots[k] * std::abs(dots[k]) / lengths[k] : 1;
+      std::size_t bin = 0;
+      for (std::size_t j = 1; j < 18; ++j) bin += key <= bound[j];
+      stats.angle_histogram[bin]++;
+      if (key < smallest_key) smallest_key = key, largest = {cr, dots[k]};
+      if (key > largest_key) largest_key = key, smallest = {cr, dots[k]};
     }
-    const double s = area(a, b, c);
+    const double half = 0.5 * cr, s = exponent == 0 ? half : std::ldexp(half, 2 * exponent);
     stats.min_area = std::min(stats.min_area, s);
     stats.max_area = std::max(stats.max_area, s);
   }
+  stats.min_angle = std::atan2(smallest[0], smallest[1]) * degrees_per_radian;
+  stats.max_angle = std::atan2(largest[0], largest[1]) * degrees_per_radian;
   if (r.triangle_count() == 0) stats.min_angle = stats.max_angle = stats.min_area = stats.max_area = 0;
 }
 
@@ -81,8 +118,9 @@ inline std::string check_quality(const ConstrainedTriangulation& r, const Constr
     if (t.triangle >= listed.size() || listed[t.triangle]++)
       problem("reported triangle " + std::to_string(t.triangle) + " is out of range or listed twice");
   }
+  const double sin2_bound = refinement_detail::min_angle_sin2(options);
   for (std::size_t t = 0; t < r.triangle_count(); ++t) {
-    const refinement_detail::Defect d = refinement_detail::defect(r, domain, options, t);
+    const refinement_detail::Defect d = refinement_detail::defect(r, domain, options, t, sin2_bound);
     if (d.any() && !listed[t])
       problem("triangle " + std::to_string(t) + (d.angle ? " has an angle below the bound" : " is too large") +
               " and is not reported");

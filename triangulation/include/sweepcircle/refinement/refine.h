@@ -16,6 +16,8 @@
 #include <set>
 #include <vector>
 
+#include "../detail/huge_pages.h"
+
 namespace sweepcircle {
 namespace refinement_detail {
 
@@ -44,6 +46,7 @@ class Refiner {
       measure_quality(r_, stats_);
       return stats_;
     }
+    reserve_for_area_bound();
     for (std::uint32_t t = 0; t < mesh_.triangle_count(); ++t) queue_triangle(t);
     for (std::uint32_t e = 0; e < 3 * mesh_.triangle_count(); ++e) queue_if_encroached(e);
     for (;;) {
@@ -57,12 +60,12 @@ class Refiner {
       if (stats_.budget_reached || bad_.empty()) break;
       const Entry t = bad_.front();
       bad_.pop_front();
-      if (!current_triangle(t) || !defect(r_, domain_, options_, t.slot).any()) continue;
+      if (!current_triangle(t) || !defect(r_, domain_, options_, t.slot, sin2_bound_).any()) continue;
       fix_triangle(t.slot);
     }
     measure_quality(r_, stats_);
     for (std::uint32_t t = 0; t < mesh_.triangle_count(); ++t) {
-      if (!defect(r_, domain_, options_, t).any()) continue;
+      if (!defect(r_, domain_, options_, t, sin2_bound_).any()) continue;
       const auto it = reasons_.find(key(t));
       const UnfixableReason why = it != reasons_.end() ? it->second
                                   : stats_.budget_reached ? UnfixableReason::budget_reached
@@ -79,6 +82,24 @@ class Refiner {
   };
   using Key = std::array<std::uint32_t, 3>;
 
+  /// Under a global area bound A the mesh ends with about 2 (domain area) / A triangles (each
+  /// about half the bound): room for a quarter more is reserved (huge pages where Linux has
+  /// them), so the arrays are neither copied as they grow nor faulted in 4 KiB pages.
+  void reserve_for_area_bound() {
+    if (!(options_.max_area > 0)) return;
+    double total = 0;
+    for (std::uint32_t t = 0; t < mesh_.triangle_count(); ++t)
+      total += shape(r_.vertices[r_.triangles[3 * t]], r_.vertices[r_.triangles[3 * t + 1]], r_.vertices[r_.triangles[3 * t + 2]]).area;
+    const double estimate = 2.5 * total / options_.max_area;
+    if (!(estimate > static_cast<double>(mesh_.triangle_count())) || estimate > double(1u << 28)) return;
+    const auto triangles = static_cast<std::size_t>(estimate);
+    detail::reserve_huge(r_.triangles, 3 * triangles);
+    detail::reserve_huge(r_.halfedges, 3 * triangles);
+    detail::reserve_huge(r_.segment_of, 3 * triangles);
+    detail::reserve_huge(r_.region, triangles);
+    detail::reserve_huge(r_.vertices, triangles / 2 + r_.vertices.size());
+  }
+
   Key key(std::uint32_t t) const {
     Key k{mesh_.vertex(3 * t), mesh_.vertex(3 * t + 1), mesh_.vertex(3 * t + 2)};
     std::sort(k.begin(), k.end());
@@ -92,7 +113,7 @@ class Refiner {
            mesh_.is_subsegment(s.slot);
   }
   void queue_triangle(std::uint32_t t) {
-    if (defect(r_, domain_, options_, t).any())
+    if (defect(r_, domain_, options_, t, sin2_bound_).any())
       bad_.push_back({t, mesh_.vertex(3 * t), mesh_.vertex(3 * t + 1), mesh_.vertex(3 * t + 2)});
   }
   std::uint64_t edge_key(std::uint32_t e) const {
@@ -241,9 +262,13 @@ class Refiner {
   void fix_triangle(std::uint32_t t) {
     const Point2 &a = mesh_.point(mesh_.vertex(3 * t)), &b = mesh_.point(mesh_.vertex(3 * t + 1)),
                  &c = mesh_.point(mesh_.vertex(3 * t + 2));
-    const std::array<double, 3> at = angles(a, b, c);
-    const std::uint32_t k = static_cast<std::uint32_t>(std::min_element(at.begin(), at.end()) - at.begin());
-    const Defect d = defect(r_, domain_, options_, t);
+    // The smallest angle is at the vertex opposite the shortest edge.
+    Point2 u, v;
+    edge_vectors(a, b, c, u, v);
+    const Point2 w{v.x - u.x, v.y - u.y};
+    const std::array<double, 3> opposite = {dot(w, w), dot(v, v), dot(u, u)};
+    const std::uint32_t k = static_cast<std::uint32_t>(std::min_element(opposite.begin(), opposite.end()) - opposite.begin());
+    const Defect d = defect(r_, domain_, options_, t, sin2_bound_);
     if (!d.area && input_angle(t, k)) return report(t, UnfixableReason::small_input_angle);
     // p-q, opposite the smallest angle, is the shortest edge; (p, q, r) is counter-clockwise.
     const Point2 &p = mesh_.point(mesh_.vertex(3 * t + (k + 1) % 3)), &q = mesh_.point(mesh_.vertex(3 * t + (k + 2) % 3)),
@@ -298,6 +323,7 @@ class Refiner {
   std::size_t m_;
   const ConstrainedOptions& domain_;
   const RefineOptions& options_;
+  const double sin2_bound_ = min_angle_sin2(options_);  // defect()'s angle bound, computed once
   std::uint32_t input_count_ = 0;
   std::vector<std::uint32_t> on_segment_;  // per vertex: the input segment a split put it on
   bool full_hull_ = false;
