@@ -42,6 +42,43 @@ inline bool encroaches(const Point2& a, const Point2& b, const Point2& x) {
   return dot < 0;
 }
 
+/// The lens constant of an angle bound theta (degrees): cos^2(2 theta) for 0 < theta < 45, else
+/// -1 (the diametral circle).
+inline double lens_constant(double theta_degrees) {
+  if (!(theta_degrees > 0 && theta_degrees < 45)) return -1;
+  const double c = std::cos(2 * theta_degrees / 57.29577951308232);
+  return c * c;
+}
+
+/// Whether x lies strictly inside the diametral lens of a-b (Shewchuk 1997, as Triangle): the
+/// angle a-x-b exceeds 180 - 2 theta, lens = lens_constant(theta): (a - x).(b - x) < 0 and
+/// ((a - x).(b - x))^2 >= lens |a - x|^2 |b - x|^2. The lens is the part of the diametral circle
+/// that sees a-b under more than 180 - 2 theta: far fewer segment splits (and triangles) at high
+/// angle bounds than the circle, as Triangle's default.
+/// lens < 0: the diametral circle (encroaches). Exact for the double `lens`: a floating-point
+/// filter, then rationals.
+inline bool encroaches_lens(const Point2& a, const Point2& b, const Point2& x, double lens) {
+  if (!encroaches(a, b, x)) return false;
+  if (lens < 0) return true;
+  const double ux = a.x - x.x, uy = a.y - x.y, vx = b.x - x.x, vy = b.y - x.y;
+  const double d = ux * vx + uy * vy, la = ux * ux + uy * uy, lb = vx * vx + vy * vy;
+  const double lhs = d * d, rhs = lens * la * lb;
+  // Each of d, la, lb is within 4 eps of its magnitude (la, lb exactly so); the products add
+  // two roundings more: 32 eps of lhs + rhs bounds the error while nothing under- or overflows.
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  if (la > 1e-70 && lb > 1e-70 && la < 1e70 && lb < 1e70) {
+    const double margin = 32 * eps * (lhs + rhs);
+    if (lhs - rhs > margin) return true;
+    if (rhs - lhs > margin) return false;
+  }
+  using Q = DefaultExactRational;
+  const auto ex = [](double v) { return detail::exact_rational<Q>(v); };
+  const Q qx = ex(x.x), qy = ex(x.y);
+  const Q qux = ex(a.x) - qx, quy = ex(a.y) - qy, qvx = ex(b.x) - qx, qvy = ex(b.y) - qy;
+  const Q qd = qux * qvx + quy * qvy;
+  return qd * qd >= ex(lens) * (qux * qux + quy * quy) * (qvx * qvx + qvy * qvy);
+}
+
 /// Differences from an origin, scaled by 2^-exponent so that the largest component is in
 /// [0.5, 1): the frame every construction and measure below works in.
 struct ScaledFrame {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <map>
 #include <set>
 #include <vector>
@@ -20,6 +21,46 @@
 
 namespace sweepcircle {
 namespace refinement_detail {
+
+/// A priority queue of items by an integer rank, lowest first, first in first out within a rank:
+/// buckets, so push and pop cost O(1) besides the scan to the next non-empty bucket.
+template <class Item>
+class ShortestEdgeFirst {
+ public:
+  void push(const Item& item, int rank) {
+    if (buckets_.empty()) base_ = rank - 64, buckets_.resize(128);
+    if (rank < base_) {  // grow downwards
+      const std::size_t more = static_cast<std::size_t>(base_ - rank) + 64;
+      buckets_.insert(buckets_.begin(), more, Bucket{});
+      base_ -= static_cast<int>(more);
+      lowest_ += more;
+    }
+    const std::size_t k = static_cast<std::size_t>(rank - base_);
+    if (k >= buckets_.size()) buckets_.resize(k + 64);
+    buckets_[k].items.push_back(item);
+    lowest_ = std::min(lowest_, k);
+    ++size_;
+  }
+  bool empty() const { return size_ == 0; }
+  /// The first item of the lowest rank (the queue must not be empty).
+  Item pop() {
+    while (buckets_[lowest_].head == buckets_[lowest_].items.size()) ++lowest_;
+    Bucket& b = buckets_[lowest_];
+    const Item item = b.items[b.head++];
+    if (b.head == b.items.size()) b.items.clear(), b.head = 0;
+    --size_;
+    return item;
+  }
+
+ private:
+  struct Bucket {
+    std::vector<Item> items;
+    std::size_t head = 0;
+  };
+  std::vector<Bucket> buckets_;
+  int base_ = 0;
+  std::size_t lowest_ = std::numeric_limits<std::size_t>::max(), size_ = 0;
+};
 
 template <class Kernel>
 class Refiner {
@@ -58,8 +99,7 @@ class Refiner {
         split_subsegment(s.slot);
       }
       if (stats_.budget_reached || bad_.empty()) break;
-      const Entry t = bad_.front();
-      bad_.pop_front();
+      const Entry t = bad_.pop();
       if (!current_triangle(t) || !defect(r_, domain_, options_, t.slot, sin2_bound_).any()) continue;
       fix_triangle(t.slot);
     }
@@ -100,6 +140,22 @@ class Refiner {
     detail::reserve_huge(r_.vertices, triangles / 2 + r_.vertices.size());
   }
 
+  /// The bad-triangle queue's rank of t: its shortest edge's length in half-octaves (Triangle's
+  /// order: the triangles with the shortest edges are fixed first, which keeps refinement at high
+  /// angle bounds from cascading), from the scaled edge vectors (no over- or underflow).
+  int shortest_edge_rank(std::uint32_t t) const {
+    Point2 u, v;
+    const int exponent = edge_vectors(mesh_.point(mesh_.vertex(3 * t)), mesh_.point(mesh_.vertex(3 * t + 1)),
+                                      mesh_.point(mesh_.vertex(3 * t + 2)), u, v);
+    const Point2 w{v.x - u.x, v.y - u.y};
+    const double shortest = std::min({dot(u, u), dot(v, v), dot(w, w)});
+    constexpr int lowest = -9000;  // below every finite length's rank (|e + 2 exponent| < 4300)
+    if (!(shortest > 0) || !std::isfinite(shortest)) return lowest;
+    int e = 0;
+    const double mantissa = std::frexp(shortest, &e);  // shortest = mantissa 2^e, mantissa in [0.5, 1)
+    return std::max(lowest, 2 * (e + 2 * exponent) + (mantissa > 0.7071067811865476 ? 1 : 0));
+  }
+
   Key key(std::uint32_t t) const {
     Key k{mesh_.vertex(3 * t), mesh_.vertex(3 * t + 1), mesh_.vertex(3 * t + 2)};
     std::sort(k.begin(), k.end());
@@ -114,7 +170,7 @@ class Refiner {
   }
   void queue_triangle(std::uint32_t t) {
     if (defect(r_, domain_, options_, t, sin2_bound_).any())
-      bad_.push_back({t, mesh_.vertex(3 * t), mesh_.vertex(3 * t + 1), mesh_.vertex(3 * t + 2)});
+      bad_.push({t, mesh_.vertex(3 * t), mesh_.vertex(3 * t + 1), mesh_.vertex(3 * t + 2)}, shortest_edge_rank(t));
   }
   std::uint64_t edge_key(std::uint32_t e) const {
     const std::uint64_t u = mesh_.vertex(e), w = mesh_.vertex(next(e));
@@ -125,12 +181,12 @@ class Refiner {
     if (options_.protect_boundary && mesh_.twin(e) == none) return false;
     return failed_splits_.count(edge_key(e)) == 0;
   }
-  /// Whether an apex of the subsegment of e (on either side) is inside its diametral circle.
+  /// Whether an apex of the subsegment of e (on either side) is inside its diametral lens.
   bool encroached_now(std::uint32_t e) const {
     const Point2 &a = mesh_.point(mesh_.vertex(e)), &b = mesh_.point(mesh_.vertex(next(e)));
-    if (encroaches(a, b, mesh_.point(mesh_.vertex(prev(e))))) return true;
+    if (encroaches_lens(a, b, mesh_.point(mesh_.vertex(prev(e))), lens_)) return true;
     const std::uint32_t o = mesh_.twin(e);
-    return o != none && encroaches(a, b, mesh_.point(mesh_.vertex(prev(o))));
+    return o != none && encroaches_lens(a, b, mesh_.point(mesh_.vertex(prev(o))), lens_);
   }
   void queue_if_encroached(std::uint32_t e) {
     if (!mesh_.is_subsegment(e) || (mesh_.twin(e) != none && mesh_.twin(e) < e)) return;
@@ -298,7 +354,8 @@ class Refiner {
     const std::uint32_t seed = where.where;
     if (!mesh_.cavity(x, &seed, 1, none) && !mesh_.cavity(x, &seed, 1, none, false))
       return report(t, UnfixableReason::insertion_refused);
-    mesh_.encroached_by(x, encroached_scratch_, encroaches);
+    mesh_.encroached_by(x, encroached_scratch_,
+                        [this](const Point2& a, const Point2& b, const Point2& p) { return encroaches_lens(a, b, p, lens_); });
     bool deferred = false;
     for (const std::uint32_t e : encroached_scratch_) {
       if (!splittable(e)) continue;
@@ -324,11 +381,13 @@ class Refiner {
   const ConstrainedOptions& domain_;
   const RefineOptions& options_;
   const double sin2_bound_ = min_angle_sin2(options_);  // defect()'s angle bound, computed once
+  const double lens_ = lens_constant(options_.min_angle_degrees);  // encroachment: the lens
   std::uint32_t input_count_ = 0;
   std::vector<std::uint32_t> on_segment_;  // per vertex: the input segment a split put it on
   bool full_hull_ = false;
   double off_constant_ = 0;
-  std::deque<Entry> encroached_, bad_;
+  std::deque<Entry> encroached_;
+  ShortestEdgeFirst<Entry> bad_;
   std::set<std::uint64_t> failed_splits_;
   std::map<Key, UnfixableReason> reasons_;
   std::vector<std::uint32_t> encroached_scratch_;
