@@ -22,6 +22,7 @@
 // (Delaunay + Segment + Hole + Quality milliseconds, wall clock) are its time, so file reading
 // is not counted against it. Triangle is not part of this project (its licence forbids
 // commercial use): build it yourself in a scratch folder and pass --triangle.
+// "per triangle": CGAL's time per triangle over ours (CGAL's edge bound makes more triangles).
 // Rep 0 of ours is checked: verify_constrained and check_quality must pass (exit 1 otherwise).
 // Output: a markdown table on stdout (one row per input and angle), progress on stderr.
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -193,6 +194,8 @@ Run triangle(const std::string& exe, const Domain& d, double angle, double area,
   char q[64], a[400];
   std::snprintf(q, sizeof q, "-q%.6f", angle);
   std::snprintf(a, sizeof a, "-a%.340f", area);
+  std::fflush(stdout);  // else the child's freopen flushes the parent's buffered lines again
+  std::fflush(stderr);
   const pid_t pid = fork();
   if (pid == 0) {
     if (!std::freopen(log.c_str(), "w", stdout)) _exit(127);
