@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include <sweepcircle/pslg_sets.h>
+
 #include "constrained_support.h"
 #include "refinement_support.h"
 
@@ -115,6 +117,24 @@ TEST(Refine, PlateWithHolesAt20And30Degrees) {
     std::printf("plate at %.0f deg, area 0.05: %zu triangles, %zu Steiner (%zu on segments), %.1f ms\n%s", angle,
                 out.mesh.triangle_count(), out.stats.steiner_points(), out.stats.steiner_on_segments, ms,
                 out.stats.summary().c_str());
+  }
+}
+
+// Angle bounds alone make meshes of Triangle's size. The reference counts are Triangle 1.6's
+// (`triangle -pq<angle>`) on the same domain, written by `sweepcircle generate --dist plate -n
+// 4000` (50 holes, interior points; measured 2026-12-19, tools/README.md). With diametral circles
+// and a first-in first-out queue, -q33 made 93,000-109,000 triangles here, 4 times Triangle's.
+TEST(Refine, AngleBoundsAloneGiveMeshesOfTrianglesSize) {
+  const auto g = sweepcircle::point_sets::generate_pslg(sweepcircle::point_sets::PslgFamily::plate, 4000, 1);
+  std::vector<Segment> segments;
+  for (const auto& [a, b] : g.segments) segments.push_back({a, b});
+  const std::pair<double, std::size_t> triangle_counts[] = {{20, 10257}, {30, 19276}, {33, 25005}};
+  for (const auto& [angle, triangle_count] : triangle_counts) {
+    const Refined out = refine_checked(g.points, segments, exterior_removed(g.holes), quality(angle, 0, 1000000));
+    EXPECT_REFINED(out);
+    EXPECT_GE(out.stats.min_angle, angle);
+    EXPECT_LE(double(out.mesh.triangle_count()), 1.05 * double(triangle_count)) << angle << " degrees";
+    EXPECT_GE(double(out.mesh.triangle_count()), 0.9 * double(triangle_count)) << angle << " degrees";
   }
 }
 
