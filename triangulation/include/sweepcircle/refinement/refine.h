@@ -130,8 +130,11 @@ class Refiner {
     double total = 0;
     for (std::uint32_t t = 0; t < mesh_.triangle_count(); ++t)
       total += shape(r_.vertices[r_.triangles[3 * t]], r_.vertices[r_.triangles[3 * t + 1]], r_.vertices[r_.triangles[3 * t + 2]]).area;
-    const double estimate = 2.5 * total / options_.max_area;
-    if (!(estimate > static_cast<double>(mesh_.triangle_count())) || estimate > double(1u << 28)) return;
+    // Each Steiner point adds about two triangles: the budget caps what can come. Beyond 2^26
+    // triangles (2.4 GB of arrays) nothing is reserved ahead: the arrays grow as they go.
+    const double budget = static_cast<double>(mesh_.triangle_count()) + 2.2 * static_cast<double>(options_.max_steiner);
+    const double estimate = std::min(2.5 * total / options_.max_area, budget);
+    if (!(estimate > static_cast<double>(mesh_.triangle_count())) || estimate > double(1u << 26)) return;
     const auto triangles = static_cast<std::size_t>(estimate);
     detail::reserve_huge(r_.triangles, 3 * triangles);
     detail::reserve_huge(r_.halfedges, 3 * triangles);
