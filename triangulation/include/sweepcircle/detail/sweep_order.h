@@ -244,9 +244,9 @@ class SweepOrderBuilder {
     // the hull, on an input point, ...), or its corners lie beyond many sites (C in a void
     // between clusters: the frontier's first edges reach far past the sweep circle, and every
     // site swept under them is deferred after a failed search): the point nearest C, its
-    // nearest neighbour, and the point making the smallest
-    // circumcircle with them (non-collinear by exact orient2d), with a pole inside that
-    // triangle -- or, when that triangle has no pole, C's triangle after all.
+    // nearest neighbour, and the point making the smallest circumcircle with them
+    // (non-collinear by exact orient2d), with a pole inside that triangle -- or, when that
+    // triangle has no pole, C's triangle after all.
     const Point2 centre{xmin * 0.5 + xmax * 0.5, ymin * 0.5 + ymax * 0.5};
     Frame box = Frame::fit(xmin, ymin, xmax, ymax);
     box.set_origin(centre);
