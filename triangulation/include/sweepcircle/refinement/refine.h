@@ -131,7 +131,7 @@ class Refiner {
     for (std::uint32_t t = 0; t < mesh_.triangle_count(); ++t)
       total += shape(r_.vertices[r_.triangles[3 * t]], r_.vertices[r_.triangles[3 * t + 1]], r_.vertices[r_.triangles[3 * t + 2]]).area;
     // Each Steiner point adds about two triangles: the budget caps what can come. Beyond 2^26
-    // triangles (2.4 GB of arrays) nothing is reserved ahead: the arrays grow as they go.
+    // triangles (3 GB of arrays) nothing is reserved ahead: the arrays grow as they go.
     const double budget = static_cast<double>(mesh_.triangle_count()) + 2.2 * static_cast<double>(options_.max_steiner);
     const double estimate = std::min(2.5 * total / options_.max_area, budget);
     if (!(estimate > static_cast<double>(mesh_.triangle_count())) || estimate > double(1u << 26)) return;
