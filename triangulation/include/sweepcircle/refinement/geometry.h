@@ -20,6 +20,7 @@ namespace sweepcircle {
 namespace refinement_detail {
 
 constexpr std::uint32_t none = Triangulation::none;
+constexpr double degrees_per_radian = 57.29577951308232;
 inline std::uint32_t next(std::uint32_t e) { return Triangulation::next(e); }
 inline std::uint32_t prev(std::uint32_t e) { return Triangulation::prev(e); }
 
@@ -46,7 +47,7 @@ inline bool encroaches(const Point2& a, const Point2& b, const Point2& x) {
 /// -1 (the diametral circle).
 inline double lens_constant(double theta_degrees) {
   if (!(theta_degrees > 0 && theta_degrees < 45)) return -1;
-  const double c = std::cos(2 * theta_degrees / 57.29577951308232);
+  const double c = std::cos(2 * theta_degrees / degrees_per_radian);
   return c * c;
 }
 
@@ -116,7 +117,7 @@ inline std::array<double, 3> angles(const Point2& a, const Point2& b, const Poin
 
 /// What the quality bounds look at, from one set of differences: the squared sine of the
 /// triangle's smallest angle (the angle between its two longest edges: sin = |cross| / (product of
-/// their lengths); no trigonometry) and its area (as area() below). Differences outside
+/// their lengths); no trigonometry) and its area. Differences outside
 /// [2^-400, 2^400] are first scaled by a power of two (ScaledFrame), so nothing over- or underflows.
 struct Shape {
   double sin2_min_angle, area;
@@ -139,12 +140,6 @@ inline Shape shape(const Point2& a, const Point2& b, const Point2& c) {
   const double product = lu <= lv && lu <= lw ? lv * lw : lv <= lw ? lu * lw : lu * lv;
   const double half = 0.5 * std::abs(cr);
   return {product > 0 ? cr * cr / product : 0, exponent == 0 ? half : std::ldexp(half, 2 * exponent)};
-}
-
-/// The area of triangle a, b, c (infinite when it exceeds DBL_MAX).
-inline double area(const Point2& a, const Point2& b, const Point2& c) {
-  const ScaledFrame f = ScaledFrame::around<2>(a, {b, c});
-  return std::ldexp(0.5 * std::abs(cross(f.to_frame(b), f.to_frame(c))), 2 * f.exponent);
 }
 
 /// The point to insert for a bad triangle (p, q, r), counter-clockwise with p-q its shortest

@@ -13,8 +13,6 @@
 namespace sweepcircle {
 namespace refinement_detail {
 
-constexpr double degrees_per_radian = 57.29577951308232;
-
 /// The area bound of triangle t: the smaller positive of the global bound and its region's.
 inline double area_bound(const ConstrainedTriangulation& r, const ConstrainedOptions& domain,
                          const RefineOptions& options, std::size_t t) {
