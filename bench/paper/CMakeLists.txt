@@ -6,7 +6,9 @@ if(NOT CGAL_FOUND)
   return()
 endif()
 
-add_executable(sweepcircle_paper paper.cpp)
+# paper.cpp is main; the files by job are listed at its top.
+add_executable(sweepcircle_paper paper.cpp config.cpp runner.cpp summary.cpp format.cpp
+               sections.cpp time_tables.cpp count_tables.cpp figures.cpp)
 target_link_libraries(sweepcircle_paper PRIVATE sweepcircle_warnings sweepcircle::triangulation
                       sweepcircle_point_sets CGAL::CGAL)
 # The machine description names the flags the program was built with.

@@ -35,6 +35,9 @@ inline std::string file_text(const char* file) {
   return f || !line.empty() ? line : "?";
 }
 
+/// /proc/loadavg (1, 5 and 15 minute load averages): how busy the shared machine was.
+inline std::string load_average() { return file_text("/proc/loadavg"); }
+
 inline std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char buf[64];
