@@ -12,7 +12,7 @@ jobs=${JOBS:-$(nproc)}
 cmake -S . -B "$build" >/dev/null  # re-run: finds a CGAL installed since the last configure
 targets=()
 known=$(cmake --build "$build" --target help)  # read whole: grep -q would break the pipe
-for t in sweepcircle_paper sweepcircle_bench_triangulation sweepcircle_bench_outlines; do
+for t in sweepcircle_paper sweepcircle_bench_triangulation sweepcircle_bench_outlines sweepcircle_bench_verify; do
   if grep -qx "\.\.\. $t" <<<"$known"; then targets+=("$t"); fi
 done
 if [ "${#targets[@]}" -eq 0 ]; then
@@ -37,5 +37,8 @@ if configured sweepcircle_bench_triangulation; then
 fi
 if configured sweepcircle_bench_outlines; then
   "$build/bench/outlines/sweepcircle_bench_outlines" --quick --out "$out/outlines"
+fi
+if configured sweepcircle_bench_verify; then
+  "$build/bench/verify/sweepcircle_bench_verify" --quick
 fi
 echo "bench/ci.sh: quick benchmarks passed"

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Tests of the sweep-circle triangulation (triangulate()): hand-made cases, every point-set
 // family at a few sizes, input-order independence, every kernel, every basin heuristic and
-// several hash sizes. Every result is checked exactly, by the public verifier and by
-// sweep_check.h (which adds the hull and vertex_of contract).
+// several hash sizes. Every result is checked exactly by the public verifier (its Triangulation
+// overload includes the hull and vertex_of contract).
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -15,7 +17,6 @@
 #include <sweepcircle/triangulation.h>
 
 #include "sanitizer_scale.h"
-#include "sweep_check.h"
 
 #if defined(SWEEPCIRCLE_HAVE_CGAL)
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -35,11 +36,21 @@ using sweepcircle_test::scaled;
 template <class Kernel = sweepcircle::AdaptiveKernel>
 Triangulation checked(const std::vector<Point2>& p, const Options& o = {}) {
   Triangulation t = sweepcircle::triangulate<Kernel>(p.data(), p.size(), o);
-  const std::string problem = sweep_test::check(p.data(), p.size(), t);
-  EXPECT_EQ(problem, "");
   const sweepcircle::VerifyReport report = sweepcircle::verify(p.data(), p.size(), t);
   EXPECT_TRUE(report.ok()) << report.summary();
   return t;
+}
+
+/// The triangles as sorted vertex triples of input indices (for order-independence checks).
+std::vector<std::array<std::uint32_t, 3>> triangle_set(const Triangulation& t) {
+  std::vector<std::array<std::uint32_t, 3>> s;
+  for (std::size_t i = 0; i < t.triangles.size(); i += 3) {
+    std::array<std::uint32_t, 3> a{t.triangles[i], t.triangles[i + 1], t.triangles[i + 2]};
+    std::sort(a.begin(), a.end());
+    s.push_back(a);
+  }
+  std::sort(s.begin(), s.end());
+  return s;
 }
 
 std::vector<std::uint32_t> hull_rotated_to_min(std::vector<std::uint32_t> h) {
@@ -82,7 +93,7 @@ TEST(SweepHand, SquareUsesTheCanonicalDiagonalInEveryOrder) {
   // most, so the Delaunay diagonal is the one avoiding it... whichever it is, it must be the same
   // for all 24 orders.
   std::vector<Point2> p = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
-  const auto reference = sweep_test::triangle_set(checked(p));
+  const auto reference = triangle_set(checked(p));
   ASSERT_EQ(reference.size(), 2u);
   std::vector<int> perm = {0, 1, 2, 3};
   do {
@@ -90,7 +101,7 @@ TEST(SweepHand, SquareUsesTheCanonicalDiagonalInEveryOrder) {
     for (int i : perm) q.push_back(p[i]);
     const Triangulation t = checked(q);
     std::vector<std::array<std::uint32_t, 3>> mapped;
-    for (auto tri : sweep_test::triangle_set(t)) {
+    for (auto tri : triangle_set(t)) {
       for (auto& v : tri) v = static_cast<std::uint32_t>(perm[v]);
       std::sort(tri.begin(), tri.end());
       mapped.push_back(tri);
@@ -267,13 +278,13 @@ TEST(SweepScales, TinyHugeAndOffsetCoordinates) {
 TEST(SweepOptions, EveryBasinHeuristicAndHashSizeGivesTheSameTriangulation) {
   for (Family f : {Family::uniform, Family::clusters, Family::boundary, Family::grid}) {
     const auto p = sweepcircle::point_sets::generate(f, scaled(5000), 2, f == Family::grid ? 60 : 0);
-    const auto reference = sweep_test::triangle_set(checked(p));
+    const auto reference = triangle_set(checked(p));
     for (BasinHeuristic b : {BasinHeuristic::none, BasinHeuristic::angle, BasinHeuristic::ratio})
       for (double k : {0.0, 1.0, 10.0, 100.0, 1e6}) {
         Options o;
         o.basin = b;
         o.hash_k = k;
-        EXPECT_EQ(sweep_test::triangle_set(checked(p, o)), reference);
+        EXPECT_EQ(triangle_set(checked(p, o)), reference);
       }
   }
 }
@@ -311,7 +322,7 @@ TEST(SweepOptions, StatisticsAreFilled) {
   // Every triangle is made once by the sweep, the walks, basins, finalization or deferral.
   const Triangulation plain = sweepcircle::triangulate(p.data(), p.size());
   EXPECT_EQ(plain.stats.incircle_tests, 0u);  // not collected unless asked
-  EXPECT_EQ(sweep_test::triangle_set(plain), sweep_test::triangle_set(t));
+  EXPECT_EQ(triangle_set(plain), triangle_set(t));
 }
 
 // ---- kernels ----------------------------------------------------------------------------
@@ -319,11 +330,11 @@ TEST(SweepOptions, StatisticsAreFilled) {
 TEST(SweepKernels, ExactAndCountingAgreeWithAdaptive) {
   for (Family f : {Family::uniform, Family::grid, Family::cocircular, Family::nearly_collinear}) {
     const auto p = sweepcircle::point_sets::generate(f, scaled(1500), 8, f == Family::grid ? 10 : 0);
-    const auto reference = sweep_test::triangle_set(checked(p));
-    EXPECT_EQ(sweep_test::triangle_set(checked<sweepcircle::ExactKernel<>>(p)), reference);
+    const auto reference = triangle_set(checked(p));
+    EXPECT_EQ(triangle_set(checked<sweepcircle::ExactKernel<>>(p)), reference);
     sweepcircle::Counting<sweepcircle::AdaptiveKernel> counting;
     const Triangulation t = sweepcircle::triangulate(p.data(), p.size(), Options{}, counting);
-    EXPECT_EQ(sweep_test::triangle_set(t), reference);
+    EXPECT_EQ(triangle_set(t), reference);
     EXPECT_GT(counting.counts()[sweepcircle::Predicate::incircle], 0u);
     EXPECT_GT(counting.counts()[sweepcircle::Predicate::orient2d], p.size());
   }
@@ -343,9 +354,9 @@ TEST(SweepKernels, StatisticsCountWhatTheKernelSees) {
 TEST(SweepKernels, CgalKernels) {
   for (Family f : {Family::uniform, Family::grid, Family::circle}) {
     const auto p = sweepcircle::point_sets::generate(f, scaled(1500), 8, f == Family::grid ? 45 : 0);
-    const auto reference = sweep_test::triangle_set(checked(p));
-    EXPECT_EQ(sweep_test::triangle_set(checked<sweepcircle::CgalKernel<CGAL::Exact_predicates_inexact_constructions_kernel>>(p)), reference);
-    EXPECT_EQ(sweep_test::triangle_set(checked<sweepcircle::CgalKernel<CGAL::Exact_predicates_exact_constructions_kernel>>(p)), reference);
+    const auto reference = triangle_set(checked(p));
+    EXPECT_EQ(triangle_set(checked<sweepcircle::CgalKernel<CGAL::Exact_predicates_inexact_constructions_kernel>>(p)), reference);
+    EXPECT_EQ(triangle_set(checked<sweepcircle::CgalKernel<CGAL::Exact_predicates_exact_constructions_kernel>>(p)), reference);
   }
 }
 #endif

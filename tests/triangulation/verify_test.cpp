@@ -5,7 +5,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
-#include <chrono>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -559,6 +559,175 @@ TEST(VerifyExactSum, AgreesWithRationalArithmetic) {
   EXPECT_EQ(cancel.sign(), -1);
 }
 
+// ---- each layer alone: the corruption it catches, the layers before it passing ------------
+
+namespace vd = sweepcircle::verify_detail;
+
+enum Layer { points_layer, indices_layer, orientation_layer, pairing_layer, boundary_layer, convexity_layer,
+             area_layer, delaunay_layer, layer_count };
+const char* const layer_names[layer_count] = {"points", "indices", "orientation", "pairing",
+                                              "boundary", "convexity", "area", "Delaunay"};
+
+// Runs the layers in order, each into its own report (the pairing derived from the triangles,
+// compared with m.halfedges when with_halfedges).
+std::array<VerifyReport, layer_count> layer_reports(const Mesh& m, bool with_halfedges = true) {
+  std::array<VerifyReport, layer_count> r;
+  const vd::Input in{m.points.data(), m.points.size(), m.triangles.data(), m.triangles.size() / 3};
+  vd::State st;
+  const auto run = [&](Layer layer, auto&& check) {
+    vd::Collector out(r[layer]);
+    check(out);
+  };
+  run(points_layer, [&](vd::Collector& out) { vd::check_points(in, out, st); });
+  run(indices_layer, [&](vd::Collector& out) { vd::check_indices(in, out, st); });
+  run(orientation_layer, [&](vd::Collector& out) { vd::check_orientation(in, out, st); });
+  run(pairing_layer, [&](vd::Collector& out) { vd::derive_pairing(in, out, st, with_halfedges ? m.halfedges.data() : nullptr); });
+  run(boundary_layer, [&](vd::Collector& out) { vd::check_boundary(in, out, st); });
+  run(convexity_layer, [&](vd::Collector& out) { vd::check_convexity(in, out, st, true); });
+  run(area_layer, [&](vd::Collector& out) { vd::check_area(in, out, st); });
+  run(delaunay_layer, [&](vd::Collector& out) { vd::check_delaunay(in, out, st); });
+  return r;
+}
+
+// `layer` reports `kind`, and the layers before it report nothing but the kinds in `earlier`.
+::testing::AssertionResult caught_by(const std::array<VerifyReport, layer_count>& r, Layer layer, ViolationKind kind,
+                                     std::vector<ViolationKind> earlier = {}) {
+  for (int l = 0; l < layer; ++l) {
+    for (const auto& v : r[l].violations) {
+      if (std::find(earlier.begin(), earlier.end(), v.kind) == earlier.end())
+        return ::testing::AssertionFailure() << "the " << layer_names[l] << " layer already reports "
+                                             << sweepcircle::violation_name(v.kind) << ": " << v.message;
+    }
+  }
+  if (r[layer].count(kind) == 0)
+    return ::testing::AssertionFailure() << "the " << layer_names[layer] << " layer misses "
+                                         << sweepcircle::violation_name(kind) << "\n" << r[layer].summary();
+  return ::testing::AssertionSuccess();
+}
+
+class VerifyLayers : public VerifyRejects {};
+
+TEST_F(VerifyLayers, ValidMeshPassesEveryLayer) {
+  const auto r = layer_reports(m);
+  for (int l = 0; l < layer_count; ++l) EXPECT_TRUE(r[l].ok()) << layer_names[l] << ": " << r[l].summary();
+  const vd::Input in{m.points.data(), m.points.size(), m.triangles.data(), m.triangles.size() / 3};
+  EXPECT_TRUE(vd::given_pairing_is_consistent(in, m.halfedges.data()));
+}
+
+TEST(VerifyLayersPoints, EqualPointsGroupAtTheirFirstIndexByHashOrBySort) {
+  // -0 and +0 are one coordinate; NaN is never equal; repeats anywhere in the input.
+  std::vector<Point2> p = ps::generate(ps::Family::duplicates, 400, 7);
+  p.push_back({0.5, -0.0});  // (the family's points are integers)
+  p.push_back({0.5, 0.0});
+  p.push_back({std::numeric_limits<double>::quiet_NaN(), 1});
+  p.push_back({std::numeric_limits<double>::quiet_NaN(), 1});
+  std::vector<std::uint32_t> expected(p.size());
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    expected[i] = i;
+    for (std::uint32_t j = 0; j < i; ++j) {
+      if (p[j] == p[i]) {
+        expected[i] = j;
+        break;
+      }
+    }
+  }
+  EXPECT_EQ(vd::first_of_equal_points(p.data(), p.size(), 8 * p.size()), expected);
+  EXPECT_EQ(vd::first_of_equal_points(p.data(), p.size(), 0), expected);  // the sort decides at the first collision
+  EXPECT_EQ(expected[p.size() - 3], p.size() - 4);  // the two zeros are one point
+  Mesh nan = cgal_mesh(ps::generate(ps::Family::uniform, 50, 1));
+  nan.points.push_back({std::numeric_limits<double>::infinity(), 0});
+  EXPECT_TRUE(caught_by(layer_reports(nan), points_layer, ViolationKind::non_finite_point));
+}
+
+TEST_F(VerifyLayers, IndicesCatchBadIndexRepeatedVertexMissingAndDuplicatedPoints) {
+  Mesh bad = m;
+  bad.triangles[4] = static_cast<std::uint32_t>(m.points.size());
+  EXPECT_TRUE(caught_by(layer_reports(bad, false), indices_layer, ViolationKind::bad_index));
+  Mesh repeated = m;
+  repeated.triangles[4] = repeated.triangles[3];
+  EXPECT_TRUE(caught_by(layer_reports(repeated, false), indices_layer, ViolationKind::degenerate_triangle));
+  Mesh missing = m;
+  missing.points.push_back({0.5, 0.5});
+  EXPECT_TRUE(caught_by(layer_reports(missing), indices_layer, ViolationKind::missing_vertex));
+  Mesh twice = m;
+  twice.points.push_back(m.points[m.triangles[0]]);
+  twice.triangles[0] = static_cast<std::uint32_t>(twice.points.size() - 1);
+  EXPECT_TRUE(caught_by(layer_reports(twice, false), indices_layer, ViolationKind::duplicate_vertex));
+}
+
+TEST_F(VerifyLayers, OrientationCatchesClockwiseAndFlatTriangles) {
+  Mesh flipped = m;
+  std::swap(flipped.triangles[3 * 5 + 1], flipped.triangles[3 * 5 + 2]);
+  EXPECT_TRUE(caught_by(layer_reports(flipped, false), orientation_layer, ViolationKind::clockwise_triangle));
+  const Mesh flat{{{0, 0}, {1, 0}, {2, 0}, {1, 1}}, {0, 1, 3, 1, 2, 3, 0, 2, 1}, {}};
+  EXPECT_TRUE(caught_by(layer_reports(flat, false), orientation_layer, ViolationKind::degenerate_triangle));
+}
+
+TEST_F(VerifyLayers, PairingCatchesOverusedEdgesAndWrongHalfedges) {
+  Mesh copy = m;
+  copy.triangles.insert(copy.triangles.end(), {m.triangles[6], m.triangles[7], m.triangles[8]});
+  EXPECT_TRUE(caught_by(layer_reports(copy, false), pairing_layer, ViolationKind::edge_overused));
+  Mesh swapped = m;
+  const std::uint32_t e = flippable_edge(m);
+  const std::uint32_t f = m.halfedges[Triangulation::next(e)] == none ? Triangulation::prev(e) : Triangulation::next(e);
+  std::swap(swapped.halfedges[e], swapped.halfedges[f]);
+  EXPECT_TRUE(caught_by(layer_reports(swapped), pairing_layer, ViolationKind::halfedge_mismatch));
+  const vd::Input in{swapped.points.data(), swapped.points.size(), swapped.triangles.data(), swapped.triangles.size() / 3};
+  EXPECT_FALSE(vd::given_pairing_is_consistent(in, swapped.halfedges.data()));
+  Mesh unpaired = m;  // consistent (symmetric, reversed), but not the triangles' pairing
+  const std::uint32_t t = unpaired.halfedges[e];
+  unpaired.halfedges[e] = unpaired.halfedges[t] = none;
+  EXPECT_TRUE(vd::given_pairing_is_consistent(in, unpaired.halfedges.data()));
+  EXPECT_TRUE(caught_by(layer_reports(unpaired), pairing_layer, ViolationKind::halfedge_mismatch));
+  EXPECT_TRUE(only(check(unpaired), {ViolationKind::halfedge_mismatch}));  // the quick way hands over to the diagnosis
+}
+
+TEST_F(VerifyLayers, BoundaryCatchesHoles) {
+  remove_triangle(m, triangle_with_boundary_edges(m, 0));
+  EXPECT_TRUE(caught_by(layer_reports(m), boundary_layer, ViolationKind::boundary_not_closed));
+}
+
+TEST_F(VerifyLayers, ConvexityCatchesDentsCountsAndOutsidePoints) {
+  const std::vector<Point2> p = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}};
+  const Mesh dented{p, {1, 2, 4, 2, 3, 4, 3, 0, 4}, pair_halfedges({1, 2, 4, 2, 3, 4, 3, 0, 4})};
+  EXPECT_TRUE(caught_by(layer_reports(dented), convexity_layer, ViolationKind::boundary_not_convex));
+  Mesh outside = m;
+  outside.points.push_back({5, 5});
+  EXPECT_TRUE(caught_by(layer_reports(outside), convexity_layer, ViolationKind::point_outside,
+                        {ViolationKind::missing_vertex}));
+  // The count alone: the layer given one triangle fewer than the cycle and vertices need.
+  const vd::Input in{m.points.data(), m.points.size(), m.triangles.data(), m.triangles.size() / 3};
+  vd::State st;
+  VerifyReport r;
+  vd::Collector out(r);
+  vd::check_points(in, out, st);
+  vd::check_indices(in, out, st);
+  vd::check_orientation(in, out, st);
+  vd::derive_pairing(in, out, st, m.halfedges.data());
+  vd::check_boundary(in, out, st);
+  ASSERT_TRUE(r.ok()) << r.summary();
+  vd::check_convexity({in.points, in.n, in.tri, in.triangle_count - 1}, out, st, true);
+  EXPECT_TRUE(only(r, {ViolationKind::wrong_triangle_count}));
+}
+
+TEST_F(VerifyLayers, AreaCatchesTrianglesCoveredTwice) {
+  Mesh copy = m;
+  copy.triangles.insert(copy.triangles.end(), {m.triangles[6], m.triangles[7], m.triangles[8]});
+  EXPECT_TRUE(caught_by(layer_reports(copy, false), area_layer, ViolationKind::area_mismatch,
+                        {ViolationKind::edge_overused, ViolationKind::wrong_triangle_count}));
+}
+
+TEST_F(VerifyLayers, DelaunayCatchesAFlippedEdge) {
+  const std::uint32_t e = flippable_edge(m), t = m.halfedges[e];
+  const std::uint32_t a = m.triangles[e], b = m.triangles[Triangulation::next(e)];
+  const std::uint32_t c = m.triangles[Triangulation::prev(e)], d = m.triangles[Triangulation::prev(t)];
+  const std::uint32_t te = e / 3 * 3, tt = t / 3 * 3;
+  m.triangles[te] = c, m.triangles[te + 1] = a, m.triangles[te + 2] = d;
+  m.triangles[tt] = d, m.triangles[tt + 1] = b, m.triangles[tt + 2] = c;
+  m.halfedges = pair_halfedges(m.triangles);
+  EXPECT_TRUE(caught_by(layer_reports(m), delaunay_layer, ViolationKind::not_delaunay));
+}
+
 // ---- arbitrary arrays: never a crash; any single change to a valid result is caught --------
 
 RC_GTEST_PROP(VerifyProperty, ArbitraryArraysNeverCrash, ()) {
@@ -605,15 +774,32 @@ RC_GTEST_PROP(VerifyProperty, AnyChangedHalfedgeIsCaught, ()) {
   RC_ASSERT(only(check(c), {ViolationKind::halfedge_mismatch}));
 }
 
-// ---- a larger input (10^6 points take about 2.5 s of CPU in Release; the time is printed) --
+// The quick way (a consistent pairing given) accepts exactly what the diagnosis accepts: any
+// single changed index, removed or repeated triangle, with the halfedges re-paired to match.
+RC_GTEST_PROP(VerifyProperty, QuickWayAcceptsOnlyWhatTheDiagnosisAccepts, ()) {
+  static const Mesh m = cgal_mesh(ps::generate(ps::Family::grid, 100, 4, 30));
+  Mesh c = m;
+  const std::size_t T = m.triangles.size() / 3;
+  const std::size_t t = *rc::gen::inRange<std::size_t>(0, T);
+  switch (*rc::gen::inRange(0, 3)) {
+    case 0:
+      c.triangles[3 * t + *rc::gen::inRange(0, 3)] = *rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(m.points.size()));
+      break;
+    case 1: c.triangles.erase(c.triangles.begin() + 3 * t, c.triangles.begin() + 3 * t + 3); break;
+    default: c.triangles.insert(c.triangles.end(), {m.triangles[3 * t], m.triangles[3 * t + 1], m.triangles[3 * t + 2]});
+  }
+  c.halfedges = pair_halfedges(c.triangles);
+  const VerifyReport quick = check(c, true), diagnosis = check(c, false);
+  RC_ASSERT(quick.ok() == diagnosis.ok());
+  RC_ASSERT(!quick.ok() || c.triangles == m.triangles);
+}
 
-TEST(VerifySpeed, LargeCgalTriangulation) {
+// ---- a larger input (its cost beside triangulate(): bench/verify) --------------------------
+
+TEST(VerifyLarge, CgalTriangulationPassesBothWays) {
   const Mesh m = cgal_mesh(ps::generate(ps::Family::uniform, sweepcircle_test::scaled(50000), 11));
-  const auto t0 = std::chrono::steady_clock::now();
-  const VerifyReport r = check(m);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_TRUE(r.ok()) << r.summary();
-  std::printf("verify: %zu points, %zu triangles in %.3f s\n", m.points.size(), m.triangles.size() / 3, s);
+  EXPECT_TRUE(check(m).ok()) << check(m).summary();
+  EXPECT_TRUE(check(m, false).ok()) << check(m, false).summary();
 }
 
 }  // namespace
