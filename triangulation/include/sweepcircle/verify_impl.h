@@ -198,6 +198,15 @@ class ExactProductSum {
 
 inline bool is_finite(const Point2& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
+/// A hint to load a point into the cache (the layers gather points by input index).
+inline void prefetch(const Point2* p) {
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 /// The finite indices sorted by coordinates (x, then y), ties by index: the order of a
 /// degenerate result's hull, and the fallback of the duplicate grouping.
 inline std::vector<std::uint32_t> lexicographic_order(const Point2* points, std::size_t n) {
@@ -285,6 +294,7 @@ struct Input {
 /// What each layer finds and the later layers (and the Triangulation overload) read.
 struct State {
   std::vector<std::uint32_t> rep;         ///< points: the first index of each coordinate pair
+  std::size_t non_finite_points = 0;      ///< points: how many have a NaN or infinite coordinate
   std::vector<unsigned char> triangle;    ///< indices, orientation: a TriangleState per triangle
   std::vector<unsigned char> used;        ///< indices: point i is a vertex of some triangle
   std::size_t vertex_count = 0;           ///< indices: distinct vertex indices
@@ -305,8 +315,10 @@ struct State {
 
 /// Points: finite coordinates; the groups of exactly equal points.
 inline void check_points(const Input& in, Collector& out, State& st) {
+  st.non_finite_points = 0;
   for (std::size_t i = 0; i < in.n; ++i) {
     if (!is_finite(in.points[i])) {
+      ++st.non_finite_points;
       out.add_lazy(ViolationKind::non_finite_point, [&] {
         return std::make_pair("point " + num(i) + " " + point_text(in.points[i]) + " is not finite",
                               std::vector<std::size_t>{i});
@@ -333,7 +345,8 @@ inline void check_indices(const Input& in, Collector& out, State& st) {
       continue;
     }
     st.used[a] = st.used[b] = st.used[c] = 1;
-    if (!is_finite(in.points[a]) || !is_finite(in.points[b]) || !is_finite(in.points[c])) {
+    if (st.non_finite_points > 0 &&
+        (!is_finite(in.points[a]) || !is_finite(in.points[b]) || !is_finite(in.points[c]))) {
       st.triangle[t] = tri_excluded;  // reported by check_points
     } else if (a == b || b == c || c == a) {
       st.triangle[t] = tri_excluded;
@@ -374,7 +387,10 @@ inline void check_indices(const Input& in, Collector& out, State& st) {
 
 /// Orientation: every triangle left in the topology turns counter-clockwise, strictly.
 inline void check_orientation(const Input& in, Collector& out, State& st) {
+  constexpr std::size_t ahead = 8;  // triangles: their points are requested early (see check_delaunay)
   for (std::size_t t = 0; t < in.triangle_count; ++t) {
+    if (t + ahead < in.triangle_count && st.triangle[t + ahead] != tri_excluded)
+      for (int k = 0; k < 3; ++k) prefetch(in.points + in.tri[3 * (t + ahead) + k]);
     if (st.triangle[t] == tri_excluded) continue;
     const Sign o = orient2d(in.points[in.tri[3 * t]], in.points[in.tri[3 * t + 1]], in.points[in.tri[3 * t + 2]]);
     if (o == Sign::positive) continue;
@@ -705,7 +721,17 @@ inline void check_area(const Input& in, Collector& out, const State& st) {
 /// d is not strictly inside the circle through a, b, c.
 inline void check_delaunay(const Input& in, Collector& out, const State& st) {
   const std::size_t E = in.halfedge_count();
+  // The vertices are input indices in any order, so the points are gathered from anywhere in
+  // memory: the points of the triangles a few ahead are requested early.
+  constexpr std::size_t ahead = 3 * 16;
   for (std::size_t e = 0; e < E; ++e) {
+    if (e % 3 == 0 && e + ahead + 2 < E) {
+      for (std::size_t k = e + ahead; k < e + ahead + 3; ++k) {
+        prefetch(in.points + in.tri[k]);
+        const std::uint32_t t = st.twin[k];
+        if (t != none && t > k) prefetch(in.points + in.tri[Triangulation::prev(t)]);
+      }
+    }
     const std::uint32_t t = st.twin[e];
     if (t == none || t < e || st.triangle[e / 3] != tri_ok || st.triangle[t / 3] != tri_ok) continue;
     const std::uint32_t a = in.tri[e], b = in.dest(e), c = in.tri[Triangulation::prev(static_cast<std::uint32_t>(e))],
