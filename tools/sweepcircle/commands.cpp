@@ -26,6 +26,10 @@
 namespace sweepcircle {
 namespace cli {
 
+// The io library names the arrays' vocabulary without the triangulation headers; the two agree.
+static_assert(io::MeshView::none == Triangulation::none && io::MeshView::next(5) == Triangulation::next(5) &&
+              io::MeshView::next(3) == Triangulation::next(3));
+
 const char* const triangulate_help =
     "Usage: sweepcircle triangulate INPUT [options]\n"
     "\n"

@@ -295,7 +295,7 @@ constexpr std::pair<MeshFormat, const char*> mesh_formats[] = {
     {MeshFormat::ele, "ele"}, {MeshFormat::off, "off"}, {MeshFormat::obj, "obj"},
     {MeshFormat::vtk, "vtk"}, {MeshFormat::svg, "svg"},
 };
-constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t none = MeshView::none;
 }  // namespace
 
 MeshFormat parse_mesh_format(std::string_view name) {
@@ -358,7 +358,6 @@ void write_ele(Sink& out, const MeshView& m) {
 }
 
 void write_edge(Sink& out, const MeshView& m, const long long* halfedge_marker) {
-  constexpr std::uint32_t none = 0xffffffffu;
   const std::size_t n = 3 * m.triangle_count;
   std::size_t count = 0;
   for (std::size_t e = 0; e < n; ++e) count += m.halfedges[e] == none || m.halfedges[e] > e;
@@ -372,7 +371,7 @@ void write_edge(Sink& out, const MeshView& m, const long long* halfedge_marker) 
     out.put(' ');
     out.put_uint(m.triangles[e] + first);
     out.put(' ');
-    out.put_uint(m.triangles[e % 3 == 2 ? e - 2 : e + 1] + first);
+    out.put_uint(m.triangles[MeshView::next(e)] + first);
     if (halfedge_marker) {
       out.put(' ');
       out.put_int(halfedge_marker[e]);
@@ -382,7 +381,6 @@ void write_edge(Sink& out, const MeshView& m, const long long* halfedge_marker) 
 }
 
 void write_neigh(Sink& out, const MeshView& m) {
-  constexpr std::uint32_t none = 0xffffffffu;
   const auto first = static_cast<std::uint64_t>(m.first_index);
   out.put_uint(m.triangle_count);
   out.put(" 3\n");
@@ -534,7 +532,7 @@ void write_svg(Sink& out, const MeshView& m, const SvgOptions& options) {
     if (!m.halfedges) {
       edges.reserve(3 * m.triangle_count);
       for (std::size_t e = 0; e < 3 * m.triangle_count; ++e) {
-        const std::uint32_t a = m.triangles[e], b = m.triangles[e % 3 == 2 ? e - 2 : e + 1];
+        const std::uint32_t a = m.triangles[e], b = m.triangles[MeshView::next(e)];
         edges.emplace_back(std::min(a, b), std::max(a, b));
       }
       std::sort(edges.begin(), edges.end());
@@ -551,7 +549,7 @@ void write_svg(Sink& out, const MeshView& m, const SvgOptions& options) {
     if (m.halfedges) {
       for (std::size_t e = 0; e < 3 * m.triangle_count; ++e)
         if (m.halfedges[e] == none || m.halfedges[e] < e)
-          segment(m.triangles[e], m.triangles[e % 3 == 2 ? e - 2 : e + 1]);
+          segment(m.triangles[e], m.triangles[MeshView::next(e)]);
     } else {
       for (const auto& [a, b] : edges) segment(a, b);
     }
@@ -562,7 +560,7 @@ void write_svg(Sink& out, const MeshView& m, const SvgOptions& options) {
     for (std::size_t e = 0; e < 3 * m.triangle_count; ++e) {
       const std::uint32_t twin = m.halfedges ? m.halfedges[e] : none;
       if (m.segment_of[e] == none || (twin != none && twin < e)) continue;
-      const std::uint32_t a = m.triangles[e], b = m.triangles[e % 3 == 2 ? e - 2 : e + 1];
+      const std::uint32_t a = m.triangles[e], b = m.triangles[MeshView::next(e)];
       if (a >= m.point_count || b >= m.point_count) continue;
       out.put('M');
       put_xy(m.points[a]);

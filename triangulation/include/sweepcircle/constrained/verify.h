@@ -95,7 +95,7 @@ struct ConstrainedVerifyReport {
 namespace constrained_verify_detail {
 
 constexpr std::uint32_t none = Triangulation::none;
-inline std::size_t next(std::size_t e) { return e % 3 == 2 ? e - 2 : e + 1; }
+inline std::size_t next(std::size_t e) { return Triangulation::next(static_cast<std::uint32_t>(e)); }  // (E < 2^32)
 inline std::string num(std::size_t v) { return std::to_string(v); }
 
 /// Whether c, on the line through a and b, lies on the closed segment a-b (exact comparisons).

@@ -10,13 +10,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "../triangulation_types.h"
+
 namespace sweepcircle {
 namespace detail {
 
-inline constexpr std::uint32_t none = 0xffffffffu;
-
-constexpr std::uint32_t next_halfedge(std::uint32_t e) noexcept { return e % 3 == 2 ? e - 2 : e + 1; }
-constexpr std::uint32_t prev_halfedge(std::uint32_t e) noexcept { return e % 3 == 0 ? e + 2 : e - 1; }
+// The vocabulary of the public arrays (triangulation_types.h), under the sweep's names.
+inline constexpr std::uint32_t none = Triangulation::none;
+constexpr std::uint32_t next_halfedge(std::uint32_t e) noexcept { return Triangulation::next(e); }
+constexpr std::uint32_t prev_halfedge(std::uint32_t e) noexcept { return Triangulation::prev(e); }
 
 struct Mesh {
   std::vector<std::uint32_t> tri;

@@ -118,11 +118,16 @@ std::string replace_extension(const std::string& path, std::string_view ext);
 
 /// A triangulation as plain arrays; the writers know nothing of how it was made.
 struct MeshView {
+  /// The "no twin" value of halfedges (Triangulation::none; the io library needs only this).
+  static constexpr std::uint32_t none = 0xffffffffu;
+  /// Half-edge e runs from triangles[e] to triangles[next(e)] (Triangulation::next).
+  static constexpr std::size_t next(std::size_t e) noexcept { return e % 3 == 2 ? e - 2 : e + 1; }
+
   const Point2* points = nullptr;
   std::size_t point_count = 0;
   const std::uint32_t* triangles = nullptr;  ///< 3 per triangle, counter-clockwise, 0-based
   std::size_t triangle_count = 0;
-  const std::uint32_t* halfedges = nullptr;  ///< optional twins (none = 0xffffffff)
+  const std::uint32_t* halfedges = nullptr;  ///< optional twins (or none)
   const std::uint32_t* hull = nullptr;       ///< optional boundary cycle (for SVG)
   std::size_t hull_size = 0;
   int first_index = 0;  ///< .ele numbering: the .node input's first index
