@@ -518,7 +518,7 @@ inline void derive_pairing(const Input& in, Collector& out, State& st, const std
 /// the triangles leave, or how many cycles and chains there are).
 inline void check_boundary(const Input& in, Collector& out, State& st) {
   const std::size_t n = in.n, E = in.halfedge_count();
-  std::vector<std::uint32_t> boundary_from(n, none);  // the boundary half-edge out of a vertex
+  std::vector<std::uint32_t> boundary_to(n, none);  // where the boundary edge out of a vertex goes
   std::vector<unsigned char> has_boundary_in(n, 0);
   std::size_t boundary_edges = 0;
   bool pinched = false;
@@ -526,15 +526,15 @@ inline void check_boundary(const Input& in, Collector& out, State& st) {
     if (!st.unpaired(e)) continue;
     ++boundary_edges;
     const std::uint32_t a = in.tri[e], b = in.dest(e);
-    if (boundary_from[a] != none || has_boundary_in[b]) {
+    if (boundary_to[a] != none || has_boundary_in[b]) {
       pinched = true;
-      const std::uint32_t v = boundary_from[a] != none ? a : b;
+      const std::uint32_t v = boundary_to[a] != none ? a : b;
       out.add_lazy(ViolationKind::boundary_not_closed, [&] {
         return std::make_pair("the boundary passes twice through vertex " + num(v), std::vector<std::size_t>{v});
       });
       continue;
     }
-    boundary_from[a] = static_cast<std::uint32_t>(e);
+    boundary_to[a] = b;
     has_boundary_in[b] = 1;
   }
   st.boundary.clear();
@@ -548,18 +548,18 @@ inline void check_boundary(const Input& in, Collector& out, State& st) {
   // open chains. Walk the chains from their starts first, then count the cycles.
   std::size_t cycles = 0, chains = 0;
   std::vector<unsigned char> seen(n, 0);  // per vertex: its boundary edge out was walked
-  const auto after = [&](std::uint32_t v) { return in.dest(boundary_from[v]); };
+  const auto after = [&](std::uint32_t v) { return boundary_to[v]; };  // one load per step
   for (std::size_t a = 0; a < n; ++a) {
-    if (boundary_from[a] == none || has_boundary_in[a]) continue;
+    if (boundary_to[a] == none || has_boundary_in[a]) continue;
     ++chains;
-    for (std::uint32_t v = static_cast<std::uint32_t>(a); boundary_from[v] != none && !seen[v]; v = after(v)) seen[v] = 1;
+    for (std::uint32_t v = static_cast<std::uint32_t>(a); boundary_to[v] != none && !seen[v]; v = after(v)) seen[v] = 1;
   }
   std::vector<std::vector<std::uint32_t>> holes;  // clockwise cycles: missing area inside
   for (std::size_t a = 0; a < n; ++a) {
-    if (boundary_from[a] == none || seen[a]) continue;
+    if (boundary_to[a] == none || seen[a]) continue;
     ++cycles;
     std::vector<std::uint32_t> c;
-    for (std::uint32_t v = static_cast<std::uint32_t>(a); boundary_from[v] != none && !seen[v]; v = after(v)) {
+    for (std::uint32_t v = static_cast<std::uint32_t>(a); boundary_to[v] != none && !seen[v]; v = after(v)) {
       seen[v] = 1;
       c.push_back(v);
     }
@@ -615,6 +615,7 @@ inline void check_convexity(const Input& in, Collector& out, State& st, bool eve
   bool convex = true;
   std::size_t direction_changes = 0;
   for (std::size_t i = 0; i < b; ++i) {
+    if (i + 16 < b) prefetch(points + cycle[i + 16]);  // the cycle's vertices are anywhere in memory
     const Point2 &p = points[cycle[(i + b - 1) % b]], &q = points[cycle[i]], &r = points[cycle[(i + 1) % b]];
     const Sign o = orient2d(p, q, r);
     const bool up_in = lexicographically_less(p, q), up_out = lexicographically_less(q, r);
@@ -683,23 +684,19 @@ inline void check_convexity(const Input& in, Collector& out, State& st, bool eve
 
 /// Area (on one boundary cycle): the triangles' areas add up exactly to the boundary polygon's.
 /// Twice a polygon's area is the sum of cross(p, q) = px*qy - py*qx over its directed edges. A
-/// twinned pair p -> q, q -> p adds the same two exact products with opposite signs, so only the
-/// unpaired half-edges (cancelled by the polygon's) and the overused ones are summed; with no
-/// overused edge this is the boundary cycle against itself.
+/// twinned pair p -> q, q -> p adds the same two exact products with opposite signs, and the
+/// unpaired half-edges are the cycle's own edges (check_boundary found one cycle), so what is
+/// left is the sum over the overused half-edges: it must be exactly zero.
 inline void check_area(const Input& in, Collector& out, const State& st) {
-  if (!st.boundary_is_one_cycle) return;
-  const std::vector<std::uint32_t>& cycle = st.boundary;
-  const std::size_t E = in.halfedge_count(), b = cycle.size();
-  const auto cross_pairs = [&](ExactProductSum& sum, const Point2& p, const Point2& q, bool negate) {
-    sum.add_product(p.x, q.y, negate);
-    sum.add_product(p.y, q.x, !negate);
-  };
+  if (!st.boundary_is_one_cycle || st.overused.empty()) return;
+  const std::size_t E = in.halfedge_count();
   ExactProductSum sum;
   for (std::size_t e = 0; e < E; ++e) {
-    if (st.triangle[e / 3] == tri_excluded || st.twin[e] != none) continue;  // (overused: no twin)
-    cross_pairs(sum, in.points[in.tri[e]], in.points[in.dest(e)], false);
+    if (st.triangle[e / 3] == tri_excluded || !st.overused[e]) continue;
+    const Point2 &p = in.points[in.tri[e]], &q = in.points[in.dest(e)];
+    sum.add_product(p.x, q.y, false);
+    sum.add_product(p.y, q.x, true);
   }
-  for (std::size_t i = 0; i < b; ++i) cross_pairs(sum, in.points[cycle[i]], in.points[cycle[(i + 1) % b]], true);
   if (sum.sign() == 0) return;
   double triangles = 0, polygon = 0;  // only for the message
   for (std::size_t e = 0; e < E; ++e) {
@@ -707,8 +704,9 @@ inline void check_area(const Input& in, Collector& out, const State& st) {
     const Point2 &p = in.points[in.tri[e]], &q = in.points[in.dest(e)];
     triangles += p.x * q.y - p.y * q.x;
   }
-  for (std::size_t i = 0; i < b; ++i) {
-    const Point2 &p = in.points[cycle[i]], &q = in.points[cycle[(i + 1) % b]];
+  const std::vector<std::uint32_t>& cycle = st.boundary;
+  for (std::size_t i = 0; i < cycle.size(); ++i) {
+    const Point2 &p = in.points[cycle[i]], &q = in.points[cycle[(i + 1) % cycle.size()]];
     polygon += p.x * q.y - p.y * q.x;
   }
   char buf[160];
