@@ -67,17 +67,13 @@ TEST(Expansion, SumScaleProductAndCompressAreExactAndNonoverlapping) {
     ASSERT_EQ(value(d), value(e) - value(f));
     ASSERT_EQ(value(m), value(e) * value(f));
     ASSERT_EQ(value(k), value(e) * exact(b));
-    auto c = m;
-    ex::compress(c);
-    ASSERT_EQ(value(c), value(m));
-    ASSERT_LE(c.size, m.size);
     // Zero elimination: no zero component unless the value is zero; increasing magnitudes;
     // the sign is the largest component's.
     for (int j = 0; j + 1 < m.size; ++j) {
       ASSERT_NE(m.c[j], 0.0);
       ASSERT_LT(std::fabs(m.c[j]), std::fabs(m.c[j + 1]));
     }
-    ASSERT_EQ(sc::expansion::sign(m), value(m).sign());
+    ASSERT_EQ(static_cast<int>(sc::detail::exact_sign(m)), value(m).sign());
   }
 }
 
@@ -214,12 +210,12 @@ void check_paths(const std::array<sc::Point2, 4>& p, int& integer_hits, int& exp
   }
   if (d::safe_exponent_range<2>({a.x, a.y, b.x, b.y, c.x, c.y})) {
     ++expansion_hits;
-    ASSERT_EQ(d::orient2d_expansion(a, b, c), Oracle::orient2d(a, b, c)) << "orient2d B-D " << show(p);
+    ASSERT_EQ(d::orient2d_expansion(a, b, c, d::orient2d_filter(a, b, c).permanent), Oracle::orient2d(a, b, c)) << "orient2d B-D " << show(p);
     ASSERT_EQ(d::compare_distance_expansion(a, b, c), Oracle::compare_distance(a, b, c))
         << "compare_distance expansion " << show(p);
   }
   if (d::safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, e.x, e.y})) {
-    ASSERT_EQ(d::incircle_expansion(a, b, c, e), Oracle::incircle(a, b, c, e)) << "incircle B-D " << show(p);
+    ASSERT_EQ(d::incircle_expansion(a, b, c, e, d::incircle_filter(a, b, c, e).permanent), Oracle::incircle(a, b, c, e)) << "incircle B-D " << show(p);
     ASSERT_EQ(d::incircle_expansion_exact(a, b, c, e), Oracle::incircle(a, b, c, e))
         << "incircle D " << show(p);
   }
@@ -230,7 +226,7 @@ void check_paths3(const std::array<sc::Point3, 5>& p) {
   const auto& [a, b, c, e, f] = p;
   (void)f;
   if (d::safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, e.x, e.y, e.z})) {
-    ASSERT_EQ(d::orient3d_expansion(a, b, c, e), Oracle::orient3d(a, b, c, e)) << "orient3d B-D " << show(p);
+    ASSERT_EQ(d::orient3d_expansion(a, b, c, e, d::orient3d_filter(a, b, c, e).permanent), Oracle::orient3d(a, b, c, e)) << "orient3d B-D " << show(p);
     ASSERT_EQ(d::orient3d_expansion_exact(a, b, c, e), Oracle::orient3d(a, b, c, e))
         << "orient3d D " << show(p);
   }

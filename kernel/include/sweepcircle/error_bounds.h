@@ -66,16 +66,48 @@ inline constexpr double orient3d_c = (26.0 + 288.0 * epsilon) * epsilon * epsilo
 inline constexpr double insphere_b = (5.0 + 72.0 * epsilon) * epsilon;
 
 /// Gradual underflow turns the relative error of a product into an absolute one of at most
-/// half the smallest subnormal, 2^-1075 (sums and differences stay exact when they are
-/// subnormal). A predicate evaluates at most a few dozen products, and an underflowed product
-/// is multiplied by at most one further factor bounded by the "scale" sums below, so
-/// 2^-1060 (2^15 times the per-product error) would bound all such errors with room to spare;
-/// we use the larger 2^-1000 because it is a normal number: 2^-1060 is subnormal, and every
-/// stage-A call would pay for arithmetic on a subnormal operand (a microcode assist of ~100
+/// half the smallest subnormal, eta = 2^-1075 (sums and differences stay exact when they are
+/// subnormal). In stage A (predicates/stage_a.h) such an error, made at one product node of the
+/// tree, reaches the determinant multiplied by the magnitudes of the factors met on the way up
+/// to the root. With Z the sum of the |z| differences and L the sum of the lifts (formula::lift,
+/// computed in double), a difference is at most sqrt(L) <= 1 + L, a 2x2 minor at most L, a lift
+/// at most L, insphere's 3x3 minors at most 3 (1 + L) L; summed over the product nodes of each
+/// tree (formulas.h):
+///   orient2d          2 products, nothing above them:                  2 eta
+///   compare_distance  4 squares, nothing above them:                   4 eta
+///   orient3d          6 minor products x |z|, 3 products x 1:          (6 Z + 3) eta
+///   incircle          6 minor products x lift, 6 squares x minor,
+///                     3 lift products x 1:                             (12 L + 3) eta
+///   insphere          24 minor products x |z| x lift, 12 products
+///                     x lift, 12 squares x 3x3 minor, 4 products x 1:  (24 + 12 + 36 + 4)
+///                                                                      (1 + L)^2 eta
+/// so at most 76 s eta with s = 1, 1, 1 + Z, 1 + L, (1 + L)^2 respectively. The computed
+/// permanent may lose as much to underflow, which the relative bound (< 1) multiplies, and the
+/// computed factors carry O(eps) relative errors: a factor 4 covers both. The allowance
+/// underflow_unit * s is therefore a valid bound as long as 4 * 76 eta <= underflow_unit. We use
+/// 2^-1000 rather than 2^-1066 because it is a normal number (the latter is subnormal, and every
+/// stage-A call would pay for arithmetic on a subnormal operand, a microcode assist of ~100
 /// cycles on x86-64, measured: incircle 50 ns instead of 3). A larger allowance is still a valid
-/// bound; it only sends calls whose determinant is below ~2^-1000 to the exact stages.
+/// bound; it only sends calls whose determinant is below ~2^-1000 s to the later stages. If s or
+/// anything else overflows, the bound is inf and the call goes on to the later stages.
 inline constexpr double underflow_unit = 0x1p-1000;
 static_assert(underflow_unit >= std::numeric_limits<double>::min(), "must not be subnormal");
+static_assert(underflow_unit * 0x1p+1000 * 0x1p+75 >= 4 * 76,
+              "4 * 76 eta <= underflow_unit, eta = 2^-1075 (scaled up to stay representable)");
+
+inline constexpr double orient2d_underflow = underflow_unit;
+inline constexpr double compare_distance_underflow = underflow_unit;
+/// `z_sum` = |adz| + |bdz| + |cdz|.
+inline double orient3d_underflow(double z_sum) noexcept { return underflow_unit * (1.0 + z_sum); }
+/// `lift_sum` = the sum of the three lifts.
+inline double incircle_underflow(double lift_sum) noexcept {
+  return underflow_unit * (1.0 + lift_sum);
+}
+/// `lift_sum` = the sum of the four lifts.
+inline double insphere_underflow(double lift_sum) noexcept {
+  const double s = 1.0 + lift_sum;
+  return underflow_unit * (s * s);
+}
 
 }  // namespace error_bounds
 }  // namespace sweepcircle

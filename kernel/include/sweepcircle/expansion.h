@@ -225,32 +225,6 @@ inline int scale(int elen, const double* e, double b, double* h) noexcept {
   return hi;
 }
 
-/// In place: the same value in (usually) fewer components, the largest nearly the whole value
-/// (Shewchuk's compress). Returns the new length.
-inline int compress(int elen, double* e) noexcept {
-  int bottom = elen - 1;
-  double q = e[bottom];
-  for (int i = elen - 2; i >= 0; --i) {
-    double qnew, small;
-    fast_two_sum(q, e[i], qnew, small);
-    if (small != 0) {
-      e[bottom--] = qnew;
-      q = small;
-    } else {
-      q = qnew;
-    }
-  }
-  int top = 0;
-  for (int i = bottom + 1; i < elen; ++i) {
-    double qnew, small;
-    fast_two_sum(e[i], q, qnew, small);
-    if (small != 0) e[top++] = small;
-    q = qnew;
-  }
-  e[top] = q;
-  return top + 1;
-}
-
 }  // namespace raw
 
 template <int N, int M>
@@ -299,19 +273,6 @@ Expansion<2 * N * M> operator*(const Expansion<N>& e, const Expansion<M>& f) noe
   }
   acc.size = len;
   return acc;
-}
-
-template <int N>
-void compress(Expansion<N>& e) noexcept {
-  e.size = raw::compress(e.size, e.c);
-}
-
-/// Sign of the exact value: that of the largest component (zero elimination keeps it nonzero
-/// unless the value is zero).
-template <int N>
-int sign(const Expansion<N>& e) noexcept {
-  const double m = e.most_significant();
-  return (m > 0) - (m < 0);
 }
 
 }  // namespace expansion

@@ -80,7 +80,7 @@ bool safe_exponent_range(std::initializer_list<double> values) noexcept {
   // Biased field bounds; zero (field 0) is fine, so test v != 0 separately.
   constexpr int lo = exponent_window<Degree>::lo + 1023;
   constexpr int hi = exponent_window<Degree>::hi + 1023;
-  // Branch-free (insphere runs it on every call): unsigned (e - lo) <= hi - lo tests both ends.
+  // Branch-free: unsigned (e - lo) <= hi - lo tests both ends.
   unsigned bad = 0;
   for (double v : values) {
     const unsigned e = static_cast<unsigned>(exponent_field(v));
@@ -122,8 +122,10 @@ inline expansion::Expansion<4> minor2(double x1, double y2, double x2, double y1
 
 // ---- orient2d ------------------------------------------------------------------------------------
 
-/// Stages B, C, D of orient2d; requires safe_exponent_range<2> of the coordinates.
-inline Sign orient2d_expansion(const Point2& a, const Point2& b, const Point2& c) noexcept {
+/// Stages B, C, D of orient2d; requires safe_exponent_range<2> of the coordinates. `permanent`
+/// is stage A's (orient2d_filter).
+inline Sign orient2d_expansion(const Point2& a, const Point2& b, const Point2& c,
+                               double permanent) noexcept {
   using namespace expansion;
   const double acx = a.x - c.x, bcx = b.x - c.x, acy = a.y - c.y, bcy = b.y - c.y;
 
@@ -132,16 +134,15 @@ inline Sign orient2d_expansion(const Point2& a, const Point2& b, const Point2& c
   two_product(acx, bcy, l1, l0);
   two_product(acy, bcx, r1, r0);
   two_two_diff(l1, l0, r1, r0, B);
-  const double detsum = std::fabs(l1) + std::fabs(r1);
   double det = ((B[0] + B[1]) + B[2]) + B[3];
-  double bound = error_bounds::orient2d_b * detsum;
+  double bound = error_bounds::orient2d_b * permanent;
   if (decided(det, bound)) return sign_of(det);
   const double acxt = two_diff_tail(a.x, c.x, acx), bcxt = two_diff_tail(b.x, c.x, bcx);
   const double acyt = two_diff_tail(a.y, c.y, acy), bcyt = two_diff_tail(b.y, c.y, bcy);
   if (acxt == 0 && acyt == 0 && bcxt == 0 && bcyt == 0) return top_sign(B, 4);
 
   // Stage C
-  bound = error_bounds::orient2d_c * detsum + error_bounds::result * std::fabs(det);
+  bound = error_bounds::orient2d_c * permanent + error_bounds::result * std::fabs(det);
   det += (acx * bcyt + bcy * acxt) - (acy * bcxt + bcx * acyt);
   if (decided(det, bound)) return sign_of(det);
 
@@ -164,7 +165,7 @@ inline Sign orient2d_expansion(const Point2& a, const Point2& b, const Point2& c
 }
 
 SWEEPCIRCLE_NOINLINE inline Sign orient2d_adapt(const Point2& a, const Point2& b, const Point2& c,
-                                                AdaptiveStage* stage) noexcept {
+                                                double permanent, AdaptiveStage* stage) noexcept {
   Sign fixed;
   if (orient2d_integer(a, b, c, fixed)) {
     report(stage, AdaptiveStage::expansion);
@@ -175,7 +176,7 @@ SWEEPCIRCLE_NOINLINE inline Sign orient2d_adapt(const Point2& a, const Point2& b
     return ExactKernel<>::orient2d(a, b, c);
   }
   report(stage, AdaptiveStage::expansion);
-  return orient2d_expansion(a, b, c);
+  return orient2d_expansion(a, b, c, permanent);
 }
 
 // ---- incircle ------------------------------------------------------------------------------------
@@ -196,9 +197,10 @@ SWEEPCIRCLE_NOINLINE inline Sign incircle_expansion_exact(const Point2& a, const
   return exact_sign((alift * bc + blift * ca) + clift * ab);
 }
 
-/// Stages B, C, D of incircle; requires safe_exponent_range<4> of the coordinates.
-inline Sign incircle_expansion(const Point2& a, const Point2& b, const Point2& c,
-                               const Point2& d) noexcept {
+/// Stages B, C, D of incircle; requires safe_exponent_range<4> of the coordinates. `permanent`
+/// is stage A's (incircle_filter).
+inline Sign incircle_expansion(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
+                               double permanent) noexcept {
   using namespace expansion;
   const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
   const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
@@ -212,11 +214,6 @@ inline Sign incircle_expansion(const Point2& a, const Point2& b, const Point2& c
   const auto cdet = (ab * cdx) * cdx + (ab * cdy) * cdy;
   const auto fin = (adet + bdet) + cdet;
   double det = fin.estimate();
-  const double alift = adx * adx + ady * ady, blift = bdx * bdx + bdy * bdy;
-  const double clift = cdx * cdx + cdy * cdy;
-  const double permanent = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * alift +
-                           (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * blift +
-                           (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * clift;
   double bound = error_bounds::incircle_b * permanent;
   if (decided(det, bound)) return sign_of(det);
   const double adxt = two_diff_tail(a.x, d.x, adx), bdxt = two_diff_tail(b.x, d.x, bdx);
@@ -240,7 +237,8 @@ inline Sign incircle_expansion(const Point2& a, const Point2& b, const Point2& c
 }
 
 SWEEPCIRCLE_NOINLINE inline Sign incircle_adapt(const Point2& a, const Point2& b, const Point2& c,
-                                                const Point2& d, AdaptiveStage* stage) noexcept {
+                                                const Point2& d, double permanent,
+                                                AdaptiveStage* stage) noexcept {
   Sign fixed;
   if (incircle_integer(a, b, c, d, fixed)) {
     report(stage, AdaptiveStage::expansion);
@@ -251,7 +249,7 @@ SWEEPCIRCLE_NOINLINE inline Sign incircle_adapt(const Point2& a, const Point2& b
     return ExactKernel<>::incircle(a, b, c, d);
   }
   report(stage, AdaptiveStage::expansion);
-  return incircle_expansion(a, b, c, d);
+  return incircle_expansion(a, b, c, d, permanent);
 }
 
 // ---- orient3d ------------------------------------------------------------------------------------
@@ -269,9 +267,10 @@ SWEEPCIRCLE_NOINLINE inline Sign orient3d_expansion_exact(const Point3& a, const
   return exact_sign((bc * adz + ca * bdz) + ab * cdz);
 }
 
-/// Stages B, C, D of orient3d; requires safe_exponent_range<3> of the coordinates.
-inline Sign orient3d_expansion(const Point3& a, const Point3& b, const Point3& c,
-                               const Point3& d) noexcept {
+/// Stages B, C, D of orient3d; requires safe_exponent_range<3> of the coordinates. `permanent`
+/// is stage A's (orient3d_filter).
+inline Sign orient3d_expansion(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                               double permanent) noexcept {
   using namespace expansion;
   const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
   const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
@@ -283,9 +282,6 @@ inline Sign orient3d_expansion(const Point3& a, const Point3& b, const Point3& c
   const auto ab = minor2(adx, bdy, bdx, ady);
   const auto fin = (bc * adz + ca * bdz) + ab * cdz;
   double det = fin.estimate();
-  const double permanent = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * std::fabs(adz) +
-                           (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * std::fabs(bdz) +
-                           (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * std::fabs(cdz);
   double bound = error_bounds::orient3d_b * permanent;
   if (decided(det, bound)) return sign_of(det);
   const double adxt = two_diff_tail(a.x, d.x, adx), bdxt = two_diff_tail(b.x, d.x, bdx);
@@ -312,20 +308,21 @@ inline Sign orient3d_expansion(const Point3& a, const Point3& b, const Point3& c
 }
 
 SWEEPCIRCLE_NOINLINE inline Sign orient3d_adapt(const Point3& a, const Point3& b, const Point3& c,
-                                                const Point3& d, AdaptiveStage* stage) noexcept {
+                                                const Point3& d, double permanent,
+                                                AdaptiveStage* stage) noexcept {
   if (!safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z})) {
     report(stage, AdaptiveStage::big_number);
     return ExactKernel<>::orient3d(a, b, c, d);
   }
   report(stage, AdaptiveStage::expansion);
-  return orient3d_expansion(a, b, c, d);
+  return orient3d_expansion(a, b, c, d, permanent);
 }
 
 // ---- insphere ------------------------------------------------------------------------------------
 
 /// Stage B of insphere (its exact value when the differences are exact); `permanent` is the
 /// filter's. Returns false when neither decides, leaving `out` unset.
-SWEEPCIRCLE_NOINLINE inline bool insphere_stage_b(const Point3& a, const Point3& b, const Point3& c,
+inline bool insphere_stage_b(const Point3& a, const Point3& b, const Point3& c,
                                                   const Point3& d, const Point3& e,
                                                   double permanent, Sign& out) noexcept {
   using namespace expansion;
@@ -364,49 +361,13 @@ SWEEPCIRCLE_NOINLINE inline bool insphere_stage_b(const Point3& a, const Point3&
   return true;
 }
 
-/// insphere's filter needs the range guard up front: an underflowed degree-3 minor is multiplied
-/// by a lift, and no cheap allowance bounds that.
-inline Sign insphere_filtered(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
-                              const Point3& e, AdaptiveStage* stage) noexcept {
+/// The stages after insphere's filter: B (with `permanent`, stage A's) in the safe exponent
+/// range, otherwise or when B leaves the sign open, the big-number stage.
+SWEEPCIRCLE_NOINLINE inline Sign insphere_adapt(const Point3& a, const Point3& b, const Point3& c,
+                                                const Point3& d, const Point3& e, double permanent,
+                                                AdaptiveStage* stage) noexcept {
   if (safe_exponent_range<5>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z, e.x, e.y,
                               e.z})) {
-    const double aex = a.x - e.x, bex = b.x - e.x, cex = c.x - e.x, dex = d.x - e.x;
-    const double aey = a.y - e.y, bey = b.y - e.y, cey = c.y - e.y, dey = d.y - e.y;
-    const double aez = a.z - e.z, bez = b.z - e.z, cez = c.z - e.z, dez = d.z - e.z;
-    const double aexbey = aex * bey, bexaey = bex * aey, bexcey = bex * cey, cexbey = cex * bey;
-    const double cexdey = cex * dey, dexcey = dex * cey, dexaey = dex * aey, aexdey = aex * dey;
-    const double aexcey = aex * cey, cexaey = cex * aey, bexdey = bex * dey, dexbey = dex * bey;
-    const double ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
-    const double da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
-    const double abc = aez * bc - bez * ac + cez * ab;
-    const double bcd = bez * cd - cez * bd + dez * bc;
-    const double cda = cez * da + dez * ac + aez * cd;
-    const double dab = dez * ab + aez * bd + bez * da;
-    const double alift = aex * aex + aey * aey + aez * aez;
-    const double blift = bex * bex + bey * bey + bez * bez;
-    const double clift = cex * cex + cey * cey + cez * cez;
-    const double dlift = dex * dex + dey * dey + dez * dez;
-    const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
-    const double az = std::fabs(aez), bz = std::fabs(bez), cz = std::fabs(cez), dz = std::fabs(dez);
-    const double pab = std::fabs(aexbey) + std::fabs(bexaey);
-    const double pbc = std::fabs(bexcey) + std::fabs(cexbey);
-    const double pcd = std::fabs(cexdey) + std::fabs(dexcey);
-    const double pda = std::fabs(dexaey) + std::fabs(aexdey);
-    const double pac = std::fabs(aexcey) + std::fabs(cexaey);
-    const double pbd = std::fabs(bexdey) + std::fabs(dexbey);
-    const double permanent = ((pcd * bz + pbd * cz + pbc * dz) * alift +
-                              (pda * cz + pac * dz + pcd * az) * blift) +
-                             ((pab * dz + pbd * az + pda * bz) * clift +
-                              (pbc * az + pac * bz + pab * cz) * dlift);
-    const double bound = error_bounds::insphere_a * permanent;
-    if (det > bound) {
-      report(stage, AdaptiveStage::filter);
-      return Sign::positive;
-    }
-    if (-det > bound) {
-      report(stage, AdaptiveStage::filter);
-      return Sign::negative;
-    }
     Sign s;
     if (insphere_stage_b(a, b, c, d, e, permanent, s)) {
       report(stage, AdaptiveStage::expansion);
