@@ -296,4 +296,59 @@ TEST(ExactPaths, IntegerStageWindowEdges) {
   EXPECT_EQ(s, Oracle::compare_distance(a, b, c));
 }
 
+/// Stage A near overflow and underflow: small-integer simplices (exactly degenerate ones among
+/// them) scaled by 2^k, k across the whole range, one coordinate of a point sometimes pushed to a
+/// much larger or smaller exponent. insphere's cheap filter can see an infinite determinant with
+/// a finite bound near 2^200; underflowed products need the allowance below 2^-300.
+TEST(StageA, ExactAtTheEdgesOfTheExponentRange) {
+  Rng rng(41);
+  std::uniform_int_distribution<int> small(-15, 15), coin(0, 7);
+  std::vector<int> scales;
+  for (int k = -1074; k <= 1020; k += 7) scales.push_back(k);
+  for (int k = 185; k <= 215; ++k) scales.push_back(k);  // insphere's det overflows near 2^205
+  for (int k : scales) {
+    for (int trial = 0; trial < 24; ++trial) {
+      auto coord = [&] {
+        double v = std::ldexp(static_cast<double>(small(rng)), k);
+        if (coin(rng) == 0) v = std::ldexp(static_cast<double>(small(rng)), k > 0 ? k - 300 : k + 300);
+        return v;
+      };
+      std::array<sc::Point3, 5> p;
+      for (auto& q : p) q = {coord(), coord(), coord()};
+      const auto& [a, b, c, d, e] = p;
+      const sc::Point2 a2{a.x, a.y}, b2{b.x, b.y}, c2{c.x, c.y}, d2{d.x, d.y};
+      ASSERT_EQ(sc::AdaptiveKernel::insphere(a, b, c, d, e), Oracle::insphere(a, b, c, d, e)) << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::orient3d(a, b, c, d), Oracle::orient3d(a, b, c, d)) << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::incircle(a2, b2, c2, d2), Oracle::incircle(a2, b2, c2, d2)) << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::orient2d(a2, b2, c2), Oracle::orient2d(a2, b2, c2)) << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::compare_distance(a2, b2, c2),
+                Oracle::compare_distance(a2, b2, c2)) << show(p);
+    }
+  }
+}
+
+/// Exactly cospherical points (lattice points of the sphere of radius 13) scaled to where
+/// insphere's terms overflow while its cheap bound is still finite: every call is exactly zero,
+/// and a filter that trusted an infinite determinant would return a sign.
+TEST(StageA, InsphereOfCosphericalPointsNearOverflowIsZero) {
+  std::vector<sc::Point3> sphere;
+  for (int x = -13; x <= 13; ++x)
+    for (int y = -13; y <= 13; ++y)
+      for (int z = -13; z <= 13; ++z)
+        if (x * x + y * y + z * z == 169) sphere.push_back({double(x), double(y), double(z)});
+  Rng rng(43);
+  std::uniform_int_distribution<std::size_t> pick(0, sphere.size() - 1);
+  for (int k = 190; k <= 212; ++k) {
+    for (int trial = 0; trial < 200; ++trial) {
+      std::array<sc::Point3, 5> p;
+      for (auto& q : p) {
+        const sc::Point3 s = sphere[pick(rng)];
+        q = {std::ldexp(s.x, k), std::ldexp(s.y, k), std::ldexp(s.z, k)};
+      }
+      const auto& [a, b, c, d, e] = p;
+      ASSERT_EQ(sc::AdaptiveKernel::insphere(a, b, c, d, e), sc::Sign::zero) << k << " " << show(p);
+    }
+  }
+}
+
 }  // namespace

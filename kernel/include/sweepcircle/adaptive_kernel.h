@@ -100,7 +100,7 @@ struct AdaptiveKernel {
     detail::assert_finite(a, b, c, d, e);
     const detail::Filter f = detail::insphere_filter(a, b, c, d, e);
     if (f.certain()) return filtered(f, stage);
-    return detail::insphere_adapt(a, b, c, d, e, f.permanent, stage);
+    return detail::insphere_adapt(a, b, c, d, e, stage);
   }
 
   static Sign compare_distance_impl(const Point2& o, const Point2& p, const Point2& q,

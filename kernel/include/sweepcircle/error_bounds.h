@@ -29,6 +29,18 @@ inline constexpr double incircle_a = (10.0 + 96.0 * epsilon) * epsilon;
 inline constexpr double orient3d_a = (7.0 + 56.0 * epsilon) * epsilon;
 /// insphere: (16 + 224 eps) eps, Shewchuk's isperrboundA.
 inline constexpr double insphere_a = (16.0 + 224.0 * epsilon) * epsilon;
+/// insphere, the cheap first test: the same bound against Q = 24 mx my mz lmax instead of the
+/// permanent P, with mx, my, mz the largest |x|, |y|, |z| differences and lmax the largest lift
+/// (CGAL's semi-static filter has this shape). Q >= P: a 2x2 minor's permanent is at most
+/// 2 mx my, a 3x3 minor's at most 6 mx my mz, a lift at most lmax, and there are four terms. The
+/// computed P carries at most 8 roundings on any path (formulas.h's tree: product, sum, times z,
+/// two sums, times a lift, two sums) and q~ = fl(fl(fl(mx my) mz) lmax) at most 4 (a lift
+/// three, then one product), so P~ <= P (1 + eps)^8 <= 24 q (1 + eps)^8 <= 24 q~ (1 + eps)^8 / (1 - eps)^4
+/// <= 24 (1 + 13 eps) q~. Shewchuk's test |det| > fl(insphere_a P~) is therefore implied by
+/// |det| > fl(c q~) whenever c (1 - eps) >= 24 insphere_a (1 + 13 eps) (1 + eps);
+/// c = 24 (16 + 1024 eps) eps (exactly representable) satisfies it with room to spare.
+inline constexpr double insphere_a_max = (384.0 + 24576.0 * epsilon) * epsilon;
+static_assert(insphere_a_max == 24 * ((16.0 + 1024.0 * epsilon) * epsilon), "exact constant");
 /// compare_distance: s1 = fl(dpx^2 + dpy^2) carries at most four roundings, so
 /// s1 = S1(1 + t) with |t| <= (1 + eps)^4 - 1 <= 4 eps + 7 eps^2, the same for s2; the final
 /// subtraction adds eps |s1 - s2| <= eps (s1 + s2). In computed values the error is at most
@@ -69,8 +81,8 @@ inline constexpr double insphere_b = (5.0 + 72.0 * epsilon) * epsilon;
 /// half the smallest subnormal, eta = 2^-1075 (sums and differences stay exact when they are
 /// subnormal). In stage A (predicates/stage_a.h) such an error, made at one product node of the
 /// tree, reaches the determinant multiplied by the magnitudes of the factors met on the way up
-/// to the root. With Z the sum of the |z| differences and L the sum of the lifts (formula::lift,
-/// computed in double), a difference is at most sqrt(L) <= 1 + L, a 2x2 minor at most L, a lift
+/// to the root. With Z the sum of the |z| differences and L a bound on every lift (their sum,
+/// or insphere_a_max's lmax; computed in double), a difference is at most sqrt(L) <= 1 + L, a 2x2 minor at most L, a lift
 /// at most L, insphere's 3x3 minors at most 3 (1 + L) L; summed over the product nodes of each
 /// tree (formulas.h):
 ///   orient2d          2 products, nothing above them:                  2 eta
@@ -103,9 +115,9 @@ inline double orient3d_underflow(double z_sum) noexcept { return underflow_unit 
 inline double incircle_underflow(double lift_sum) noexcept {
   return underflow_unit * (1.0 + lift_sum);
 }
-/// `lift_sum` = the sum of the four lifts.
-inline double insphere_underflow(double lift_sum) noexcept {
-  const double s = 1.0 + lift_sum;
+/// `lift_bound` >= every lift (their sum, or insphere_a_max's lmax).
+inline double insphere_underflow(double lift_bound) noexcept {
+  const double s = 1.0 + lift_bound;
   return underflow_unit * (s * s);
 }
 

@@ -27,6 +27,7 @@
 #include "../expansion.h"
 #include "../types.h"
 #include "integer_stage.h"
+#include "stage_a.h"
 
 namespace sweepcircle {
 
@@ -361,15 +362,20 @@ inline bool insphere_stage_b(const Point3& a, const Point3& b, const Point3& c,
   return true;
 }
 
-/// The stages after insphere's filter: B (with `permanent`, stage A's) in the safe exponent
-/// range, otherwise or when B leaves the sign open, the big-number stage.
+/// The stages after insphere's cheap filter: the tight filter (Shewchuk's permanent), then B in
+/// the safe exponent range, otherwise or when B leaves the sign open, the big-number stage.
 SWEEPCIRCLE_NOINLINE inline Sign insphere_adapt(const Point3& a, const Point3& b, const Point3& c,
-                                                const Point3& d, const Point3& e, double permanent,
+                                                const Point3& d, const Point3& e,
                                                 AdaptiveStage* stage) noexcept {
+  const Filter f = insphere_permanent_filter(a, b, c, d, e);
+  if (f.certain()) {
+    report(stage, AdaptiveStage::filter);
+    return f.det > 0 ? Sign::positive : Sign::negative;
+  }
   if (safe_exponent_range<5>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z, e.x, e.y,
                               e.z})) {
     Sign s;
-    if (insphere_stage_b(a, b, c, d, e, permanent, s)) {
+    if (insphere_stage_b(a, b, c, d, e, f.permanent, s)) {
       report(stage, AdaptiveStage::expansion);
       return s;
     }

@@ -16,7 +16,9 @@
 // the bound is inf or NaN and `certain` is false.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "../error_bounds.h"
 #include "../types.h"
@@ -124,8 +126,9 @@ inline Filter orient3d_filter(const Point3& a, const Point3& b, const Point3& c,
           error_bounds::orient3d_a * det.permanent + error_bounds::orient3d_underflow(z_sum)};
 }
 
-inline Filter insphere_filter(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
-                              const Point3& e) noexcept {
+/// insphere's tight filter: Shewchuk's permanent, from the tree on ValuePermanent.
+inline Filter insphere_permanent_filter(const Point3& a, const Point3& b, const Point3& c,
+                                        const Point3& d, const Point3& e) noexcept {
   const Leaf aex = leaf(a.x, e.x), aey = leaf(a.y, e.y), aez = leaf(a.z, e.z);
   const Leaf bex = leaf(b.x, e.x), bey = leaf(b.y, e.y), bez = leaf(b.z, e.z);
   const Leaf cex = leaf(c.x, e.x), cey = leaf(c.y, e.y), cez = leaf(c.z, e.z);
@@ -136,6 +139,37 @@ inline Filter insphere_filter(const Point3& a, const Point3& b, const Point3& c,
                        (lift(cex, cey, cez).value + lift(dex, dey, dez).value);
   return {det.value, det.permanent,
           error_bounds::insphere_a * det.permanent + error_bounds::insphere_underflow(lifts)};
+}
+
+inline double max4(double p, double q, double r, double s) noexcept {
+  return std::max(std::max(p, q), std::max(r, s));
+}
+
+/// insphere's cheap filter, run first: the tree in double against the bound
+/// insphere_a_max * mx my mz lmax (error_bounds.h), which costs a few maxima instead of the
+/// permanent's 16 products and 24 sums; when it fails, insphere_adapt runs the tight filter.
+/// `permanent` holds mx my mz lmax (an upper bound of P / 24, not the permanent). The lifts are
+/// the tree's own (the compiler shares them).
+/// Overflow: the bound is inf or NaN when mx my mz lmax overflows; otherwise an overflow inside
+/// the tree can still make det infinite (a 3x3 minor with lmax < 1), so `certain` also needs a
+/// finite det (an inf never turns finite again: inf * 0 and inf - inf are NaN).
+inline Filter insphere_filter(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                              const Point3& e) noexcept {
+  const double aex = a.x - e.x, aey = a.y - e.y, aez = a.z - e.z;
+  const double bex = b.x - e.x, bey = b.y - e.y, bez = b.z - e.z;
+  const double cex = c.x - e.x, cey = c.y - e.y, cez = c.z - e.z;
+  const double dex = d.x - e.x, dey = d.y - e.y, dez = d.z - e.z;
+  const double det =
+      formula::insphere_tree(aex, aey, aez, bex, bey, bez, cex, cey, cez, dex, dey, dez);
+  const double mx = max4(std::fabs(aex), std::fabs(bex), std::fabs(cex), std::fabs(dex));
+  const double my = max4(std::fabs(aey), std::fabs(bey), std::fabs(cey), std::fabs(dey));
+  const double mz = max4(std::fabs(aez), std::fabs(bez), std::fabs(cez), std::fabs(dez));
+  const double lifts = max4(formula::lift(aex, aey, aez), formula::lift(bex, bey, bez),
+                            formula::lift(cex, cey, cez), formula::lift(dex, dey, dez));
+  const double q = ((mx * my) * mz) * lifts;
+  const double bound = error_bounds::insphere_a_max * q + error_bounds::insphere_underflow(lifts);
+  constexpr double largest = std::numeric_limits<double>::max();
+  return {det, q, std::fabs(det) <= largest ? bound : std::numeric_limits<double>::infinity()};
 }
 
 inline Filter compare_distance_filter(const Point2& o, const Point2& p, const Point2& q) noexcept {
