@@ -225,6 +225,10 @@ void check_paths3(const std::array<sc::Point3, 5>& p) {
   namespace d = sc::detail;
   const auto& [a, b, c, e, f] = p;
   (void)f;
+  sc::Sign s;
+  if (d::orient3d_integer(a, b, c, e, s)) {
+    ASSERT_EQ(s, Oracle::orient3d(a, b, c, e)) << "integer orient3d " << show(p);
+  }
   if (d::safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, e.x, e.y, e.z})) {
     ASSERT_EQ(d::orient3d_expansion(a, b, c, e, d::orient3d_filter(a, b, c, e).permanent), Oracle::orient3d(a, b, c, e)) << "orient3d B-D " << show(p);
     ASSERT_EQ(d::orient3d_expansion_exact(a, b, c, e), Oracle::orient3d(a, b, c, e))

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // sweepcircle: the out-of-line stages of AdaptiveKernel, run after the stage-A filter failed.
 //
-// For orient2d, incircle and compare_distance, an exact fixed-width integer evaluation comes
-// first when the call's coordinates have close exponents (integer_stage.h): it is exact and
+// For orient2d, incircle, orient3d and compare_distance, an exact fixed-width integer evaluation
+// comes first when the call's coordinates have close exponents (integer_stage.h): it is exact and
 // cheap, and settles most near-degenerate calls. Otherwise, or for the other predicates, the
 // ladder (Shewchuk 1997, Section 4.3), each rung ending in the same exit test:
 //   B  the exact determinant of the rounded differences as an expansion, estimated, with bound B;
@@ -15,6 +15,16 @@
 // safe_exponent_range() proves that, otherwise (and for insphere with inexact differences) the
 // big-number stage, ExactKernel<>, evaluates the same formula in fixed-width integers on the
 // doubles scaled to a common grid (exact_number.h): allocation-free, so every stage is noexcept.
+//
+// One description (formulas.h): stage A (stage_a.h), the integer stage of orient2d and
+// compare_distance and the big-number stage are instantiations of formulas.h's trees. The
+// expansion stages below and the integer incircle/orient3d are still written out, following
+// the same trees term by term, because their number types grow with every product
+// (Expansion<N> * Expansion<M> is an Expansion<2NM>; int64 -> __int128 -> 256 bits) while a
+// tree has one node type: instantiated on the widest type (an expansion sized for the whole
+// determinant, 256-bit integers at every node) they would cost several times the sized code.
+// Stage C is the first-order part of the tree in the differences' tails; its bounds
+// (error_bounds.h) are Shewchuk's for his order of evaluation, so it keeps that order.
 #pragma once
 
 #include <cmath>
@@ -95,6 +105,25 @@ inline void report(AdaptiveStage* stage, AdaptiveStage s) noexcept {
   if (stage) *stage = s;
 }
 
+/// The ladder after stage A of a predicate with an integer stage: the integers when the
+/// exponents are close enough (`integer` returns false otherwise), else the expansion stages
+/// when `safe` (the safe exponent range), else the big-number stage.
+template <class Integer, class Safe, class Expansions, class BigNumber>
+inline Sign integer_then_expansion(AdaptiveStage* stage, Integer integer, Safe safe,
+                                   Expansions expansions, BigNumber big_number) noexcept {
+  Sign fixed;
+  if (integer(fixed)) {
+    report(stage, AdaptiveStage::expansion);
+    return fixed;
+  }
+  if (!safe()) {
+    report(stage, AdaptiveStage::big_number);
+    return big_number();
+  }
+  report(stage, AdaptiveStage::expansion);
+  return expansions();
+}
+
 /// The certain-sign exit test every stage ends with.
 inline bool decided(double det, double bound) noexcept { return det >= bound || -det >= bound; }
 
@@ -167,17 +196,11 @@ inline Sign orient2d_expansion(const Point2& a, const Point2& b, const Point2& c
 
 SWEEPCIRCLE_NOINLINE inline Sign orient2d_adapt(const Point2& a, const Point2& b, const Point2& c,
                                                 double permanent, AdaptiveStage* stage) noexcept {
-  Sign fixed;
-  if (orient2d_integer(a, b, c, fixed)) {
-    report(stage, AdaptiveStage::expansion);
-    return fixed;
-  }
-  if (!safe_exponent_range<2>({a.x, a.y, b.x, b.y, c.x, c.y})) {
-    report(stage, AdaptiveStage::big_number);
-    return ExactKernel<>::orient2d(a, b, c);
-  }
-  report(stage, AdaptiveStage::expansion);
-  return orient2d_expansion(a, b, c, permanent);
+  return integer_then_expansion(
+      stage, [&](Sign& s) { return orient2d_integer(a, b, c, s); },
+      [&] { return safe_exponent_range<2>({a.x, a.y, b.x, b.y, c.x, c.y}); },
+      [&] { return orient2d_expansion(a, b, c, permanent); },
+      [&] { return ExactKernel<>::orient2d(a, b, c); });
 }
 
 // ---- incircle ------------------------------------------------------------------------------------
@@ -240,17 +263,11 @@ inline Sign incircle_expansion(const Point2& a, const Point2& b, const Point2& c
 SWEEPCIRCLE_NOINLINE inline Sign incircle_adapt(const Point2& a, const Point2& b, const Point2& c,
                                                 const Point2& d, double permanent,
                                                 AdaptiveStage* stage) noexcept {
-  Sign fixed;
-  if (incircle_integer(a, b, c, d, fixed)) {
-    report(stage, AdaptiveStage::expansion);
-    return fixed;
-  }
-  if (!safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y})) {
-    report(stage, AdaptiveStage::big_number);
-    return ExactKernel<>::incircle(a, b, c, d);
-  }
-  report(stage, AdaptiveStage::expansion);
-  return incircle_expansion(a, b, c, d, permanent);
+  return integer_then_expansion(
+      stage, [&](Sign& s) { return incircle_integer(a, b, c, d, s); },
+      [&] { return safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y}); },
+      [&] { return incircle_expansion(a, b, c, d, permanent); },
+      [&] { return ExactKernel<>::incircle(a, b, c, d); });
 }
 
 // ---- orient3d ------------------------------------------------------------------------------------
@@ -311,12 +328,13 @@ inline Sign orient3d_expansion(const Point3& a, const Point3& b, const Point3& c
 SWEEPCIRCLE_NOINLINE inline Sign orient3d_adapt(const Point3& a, const Point3& b, const Point3& c,
                                                 const Point3& d, double permanent,
                                                 AdaptiveStage* stage) noexcept {
-  if (!safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z})) {
-    report(stage, AdaptiveStage::big_number);
-    return ExactKernel<>::orient3d(a, b, c, d);
-  }
-  report(stage, AdaptiveStage::expansion);
-  return orient3d_expansion(a, b, c, d, permanent);
+  return integer_then_expansion(
+      stage, [&](Sign& s) { return orient3d_integer(a, b, c, d, s); },
+      [&] {
+        return safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z});
+      },
+      [&] { return orient3d_expansion(a, b, c, d, permanent); },
+      [&] { return ExactKernel<>::orient3d(a, b, c, d); });
 }
 
 // ---- insphere ------------------------------------------------------------------------------------
@@ -397,17 +415,11 @@ inline Sign compare_distance_expansion(const Point2& o, const Point2& p, const P
 SWEEPCIRCLE_NOINLINE inline Sign compare_distance_adapt(const Point2& o, const Point2& p,
                                                         const Point2& q,
                                                         AdaptiveStage* stage) noexcept {
-  Sign fixed;
-  if (compare_distance_integer(o, p, q, fixed)) {
-    report(stage, AdaptiveStage::expansion);
-    return fixed;
-  }
-  if (!safe_exponent_range<2>({o.x, o.y, p.x, p.y, q.x, q.y})) {
-    report(stage, AdaptiveStage::big_number);
-    return ExactKernel<>::compare_distance(o, p, q);
-  }
-  report(stage, AdaptiveStage::expansion);
-  return compare_distance_expansion(o, p, q);
+  return integer_then_expansion(
+      stage, [&](Sign& s) { return compare_distance_integer(o, p, q, s); },
+      [&] { return safe_exponent_range<2>({o.x, o.y, p.x, p.y, q.x, q.y}); },
+      [&] { return compare_distance_expansion(o, p, q); },
+      [&] { return ExactKernel<>::compare_distance(o, p, q); });
 }
 
 }  // namespace detail

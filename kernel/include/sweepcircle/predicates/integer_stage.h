@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// sweepcircle: the fixed-width integer stage of orient2d, incircle and compare_distance.
+// sweepcircle: the fixed-width integer stage of orient2d, incircle, orient3d and compare_distance.
 //
 // When the coordinates of one call have close binary exponents (the common case of
 // near-degenerate input: points of one region, integers, the classroom grid), they are all
@@ -8,10 +8,19 @@
 // exactly in int64 / __int128 / a 256-bit magnitude, which is much faster than expansions.
 //
 // Width bookkeeping (|X| < 2^b):
-//   orient2d          b = 62: differences < 2^63 (int64), products < 2^126 (__int128), compared
-//   compare_distance  b = 62: squares < 2^126, sums of two < 2^127 (unsigned __int128), compared
+//   orient2d          b = 62: differences < 2^63 (int64), products < 2^126, their difference
+//                     < 2^127: formulas.h's tree in __int128 (GCC multiplies the sign-extended
+//                     int64 differences with one 64x64->128 multiplication each)
+//   compare_distance  b = 62: squares < 2^126, sums of two < 2^127, their difference in
+//                     (-2^127, 2^127): the tree in __int128
 //   incircle          b = 61: differences < 2^62, lifts and minors < 2^125 (__int128),
-//                     lift * |minor| < 2^250, sums of three < 2^252 (256-bit magnitudes)
+//                     lift * |minor| < 2^250, sums of three < 2^252 (256-bit magnitudes). Not
+//                     the tree: one number type for every node would have to be 256 bits wide,
+//                     and 256x256-bit products would cost several times the 128x128 ones below.
+//   orient3d          b = 62: differences < 2^63, minors < 2^127 (__int128), |z| |minor| < 2^190,
+//                     sums of three < 2^192 (256-bit magnitudes, as incircle)
+// insphere has no integer stage: degree 5 needs about 320 bits (b = 62) and 128x256-bit
+// products; its near-degenerate calls go to the expansion stage B and the big-number stage.
 // See to_common_grid for when the stage applies (close exponents, or short mantissas such as
 // integers of any spread below 2^b).
 #pragma once
@@ -20,6 +29,7 @@
 #include <cstring>
 
 #include "../types.h"
+#include "formulas.h"
 
 namespace sweepcircle {
 namespace detail {
@@ -103,29 +113,68 @@ inline Sign compare(const U256& l, const U256& r) noexcept {
   return Sign::zero;
 }
 
+/// A sum of products of two signed integers below 2^127 each, the positive and the negative
+/// terms summed apart as 256-bit magnitudes (the callers' sums stay below 2^252).
+struct SignedSum256 {
+  U256 pos{{0, 0, 0, 0}}, neg{{0, 0, 0, 0}};
+  void add_product(int128_t x, int128_t y) noexcept {
+    if (x == 0 || y == 0) return;
+    const uint128_t mx = static_cast<uint128_t>(x < 0 ? -x : x);
+    const uint128_t my = static_cast<uint128_t>(y < 0 ? -y : y);
+    add_to((x < 0) != (y < 0) ? neg : pos, mul_128x128(mx, my));
+  }
+  Sign sign() const noexcept { return compare(pos, neg); }
+};
+
 inline int128_t wide_product(std::int64_t a, std::int64_t b) noexcept {
   return static_cast<int128_t>(a) * b;
 }
 
-/// orient2d exactly in integers, or false when the exponents are too far apart.
+/// The sign of a signed integer.
+inline Sign sign_of_integer(int128_t v) noexcept {
+  return v > 0 ? Sign::positive : (v < 0 ? Sign::negative : Sign::zero);
+}
+
+/// orient2d exactly in integers (formulas.h's tree in __int128), or false when the exponents are
+/// too far apart.
 inline bool orient2d_integer(const Point2& a, const Point2& b, const Point2& c, Sign& out) noexcept {
   std::int64_t X[6];
   if (!to_common_grid<62>({a.x, a.y, b.x, b.y, c.x, c.y}, X)) return false;
-  const std::int64_t acx = X[0] - X[4], acy = X[1] - X[5], bcx = X[2] - X[4], bcy = X[3] - X[5];
-  out = compare(wide_product(acx, bcy), wide_product(acy, bcx));
+  const int128_t acx = X[0] - X[4], acy = X[1] - X[5], bcx = X[2] - X[4], bcy = X[3] - X[5];
+  out = sign_of_integer(formula::orient2d_tree(acx, acy, bcx, bcy));
   return true;
 }
 
-/// compare_distance exactly in integers, or false when the exponents are too far apart.
+/// compare_distance exactly in integers (formulas.h's tree in __int128), or false when the
+/// exponents are too far apart.
 inline bool compare_distance_integer(const Point2& o, const Point2& p, const Point2& q,
                                      Sign& out) noexcept {
   std::int64_t X[6];
   if (!to_common_grid<62>({o.x, o.y, p.x, p.y, q.x, q.y}, X)) return false;
-  const std::int64_t pox = X[2] - X[0], poy = X[3] - X[1], qox = X[4] - X[0], qoy = X[5] - X[1];
-  const uint128_t sp = static_cast<uint128_t>(wide_product(pox, pox)) + static_cast<uint128_t>(wide_product(poy, poy));
-  const uint128_t sq = static_cast<uint128_t>(wide_product(qox, qox)) + static_cast<uint128_t>(wide_product(qoy, qoy));
-  out = compare(sp, sq);
+  const int128_t pox = X[2] - X[0], poy = X[3] - X[1], qox = X[4] - X[0], qoy = X[5] - X[1];
+  out = sign_of_integer(formula::compare_distance_tree(pox, poy, qox, qoy));
   return true;
+}
+
+/// The 2x2 minors of the differences of three points from a fourth: bc = bdx cdy - cdx bdy and
+/// its cyclic shifts (formulas.h's incircle and orient3d trees), each below 2^127.
+struct Minors {
+  int128_t bc, ca, ab;
+};
+inline Minors minors(std::int64_t adx, std::int64_t ady, std::int64_t bdx, std::int64_t bdy,
+                     std::int64_t cdx, std::int64_t cdy) noexcept {
+  return {wide_product(bdx, cdy) - wide_product(cdx, bdy),
+          wide_product(cdx, ady) - wide_product(adx, cdy),
+          wide_product(adx, bdy) - wide_product(bdx, ady)};
+}
+
+/// sign(fa m.bc + fb m.ca + fc m.ab), the terms summed exactly in 256 bits.
+inline Sign sign_of_terms(int128_t fa, int128_t fb, int128_t fc, const Minors& m) noexcept {
+  SignedSum256 det;
+  det.add_product(fa, m.bc);
+  det.add_product(fb, m.ca);
+  det.add_product(fc, m.ab);
+  return det.sign();
 }
 
 /// incircle exactly in integers, or false when the exponents are too far apart.
@@ -138,20 +187,22 @@ inline bool incircle_integer(const Point2& a, const Point2& b, const Point2& c, 
   const int128_t alift = wide_product(adx, adx) + wide_product(ady, ady);
   const int128_t blift = wide_product(bdx, bdx) + wide_product(bdy, bdy);
   const int128_t clift = wide_product(cdx, cdx) + wide_product(cdy, cdy);
-  const int128_t bc = wide_product(bdx, cdy) - wide_product(cdx, bdy);
-  const int128_t ca = wide_product(cdx, ady) - wide_product(adx, cdy);
-  const int128_t ab = wide_product(adx, bdy) - wide_product(bdx, ady);
-  // det = alift bc + blift ca + clift ab: positive and negative terms summed apart.
-  U256 pos{{0, 0, 0, 0}}, neg{{0, 0, 0, 0}};
-  auto term = [&](int128_t lift, int128_t minor) {
-    if (minor == 0 || lift == 0) return;
-    const uint128_t m = static_cast<uint128_t>(minor < 0 ? -minor : minor);
-    add_to(minor < 0 ? neg : pos, mul_128x128(static_cast<uint128_t>(lift), m));
-  };
-  term(alift, bc);
-  term(blift, ca);
-  term(clift, ab);
-  out = compare(pos, neg);
+  // det = alift bc + blift ca + clift ab
+  out = sign_of_terms(alift, blift, clift, minors(adx, ady, bdx, bdy, cdx, cdy));
+  return true;
+}
+
+/// orient3d exactly in integers, or false when the exponents are too far apart.
+inline bool orient3d_integer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                             Sign& out) noexcept {
+  std::int64_t X[12];
+  if (!to_common_grid<62>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z}, X))
+    return false;
+  const std::int64_t adx = X[0] - X[9], ady = X[1] - X[10], adz = X[2] - X[11];
+  const std::int64_t bdx = X[3] - X[9], bdy = X[4] - X[10], bdz = X[5] - X[11];
+  const std::int64_t cdx = X[6] - X[9], cdy = X[7] - X[10], cdz = X[8] - X[11];
+  // det = adz bc + bdz ca + cdz ab
+  out = sign_of_terms(adz, bdz, cdz, minors(adx, ady, bdx, bdy, cdx, cdy));
   return true;
 }
 
