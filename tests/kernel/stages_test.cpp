@@ -210,12 +210,16 @@ void check_paths(const std::array<sc::Point2, 4>& p, int& integer_hits, int& exp
   }
   if (d::safe_exponent_range<2>({a.x, a.y, b.x, b.y, c.x, c.y})) {
     ++expansion_hits;
-    ASSERT_EQ(d::orient2d_expansion(a, b, c, d::orient2d_filter(a, b, c).permanent), Oracle::orient2d(a, b, c)) << "orient2d B-D " << show(p);
+    ASSERT_EQ(d::orient2d_expansion(a, b, c, d::orient2d_filter(a, b, c).permanent),
+              Oracle::orient2d(a, b, c))
+        << "orient2d B-D " << show(p);
     ASSERT_EQ(d::compare_distance_expansion(a, b, c), Oracle::compare_distance(a, b, c))
         << "compare_distance expansion " << show(p);
   }
   if (d::safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, e.x, e.y})) {
-    ASSERT_EQ(d::incircle_expansion(a, b, c, e, d::incircle_filter(a, b, c, e).permanent), Oracle::incircle(a, b, c, e)) << "incircle B-D " << show(p);
+    ASSERT_EQ(d::incircle_expansion(a, b, c, e, d::incircle_filter(a, b, c, e).permanent),
+              Oracle::incircle(a, b, c, e))
+        << "incircle B-D " << show(p);
     ASSERT_EQ(d::incircle_expansion_exact(a, b, c, e), Oracle::incircle(a, b, c, e))
         << "incircle D " << show(p);
   }
@@ -230,7 +234,9 @@ void check_paths3(const std::array<sc::Point3, 5>& p) {
     ASSERT_EQ(s, Oracle::orient3d(a, b, c, e)) << "integer orient3d " << show(p);
   }
   if (d::safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, e.x, e.y, e.z})) {
-    ASSERT_EQ(d::orient3d_expansion(a, b, c, e, d::orient3d_filter(a, b, c, e).permanent), Oracle::orient3d(a, b, c, e)) << "orient3d B-D " << show(p);
+    ASSERT_EQ(d::orient3d_expansion(a, b, c, e, d::orient3d_filter(a, b, c, e).permanent),
+              Oracle::orient3d(a, b, c, e))
+        << "orient3d B-D " << show(p);
     ASSERT_EQ(d::orient3d_expansion_exact(a, b, c, e), Oracle::orient3d(a, b, c, e))
         << "orient3d D " << show(p);
   }
@@ -314,16 +320,19 @@ TEST(StageA, ExactAtTheEdgesOfTheExponentRange) {
     for (int trial = 0; trial < 24; ++trial) {
       auto coord = [&] {
         double v = std::ldexp(static_cast<double>(small(rng)), k);
-        if (coin(rng) == 0) v = std::ldexp(static_cast<double>(small(rng)), k > 0 ? k - 300 : k + 300);
+        if (coin(rng) == 0)
+          v = std::ldexp(static_cast<double>(small(rng)), k > 0 ? k - 300 : k + 300);
         return v;
       };
       std::array<sc::Point3, 5> p;
       for (auto& q : p) q = {coord(), coord(), coord()};
       const auto& [a, b, c, d, e] = p;
       const sc::Point2 a2{a.x, a.y}, b2{b.x, b.y}, c2{c.x, c.y}, d2{d.x, d.y};
-      ASSERT_EQ(sc::AdaptiveKernel::insphere(a, b, c, d, e), Oracle::insphere(a, b, c, d, e)) << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::insphere(a, b, c, d, e), Oracle::insphere(a, b, c, d, e))
+          << show(p);
       ASSERT_EQ(sc::AdaptiveKernel::orient3d(a, b, c, d), Oracle::orient3d(a, b, c, d)) << show(p);
-      ASSERT_EQ(sc::AdaptiveKernel::incircle(a2, b2, c2, d2), Oracle::incircle(a2, b2, c2, d2)) << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::incircle(a2, b2, c2, d2), Oracle::incircle(a2, b2, c2, d2))
+          << show(p);
       ASSERT_EQ(sc::AdaptiveKernel::orient2d(a2, b2, c2), Oracle::orient2d(a2, b2, c2)) << show(p);
       ASSERT_EQ(sc::AdaptiveKernel::compare_distance(a2, b2, c2),
                 Oracle::compare_distance(a2, b2, c2)) << show(p);

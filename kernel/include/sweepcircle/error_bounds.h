@@ -35,10 +35,12 @@ inline constexpr double insphere_a = (16.0 + 224.0 * epsilon) * epsilon;
 /// 2 mx my, a 3x3 minor's at most 6 mx my mz, a lift at most lmax, and there are four terms. The
 /// computed P carries at most 8 roundings on any path (formulas.h's tree: product, sum, times z,
 /// two sums, times a lift, two sums) and q~ = fl(fl(fl(mx my) mz) lmax) at most 4 (a lift
-/// three, then one product), so P~ <= P (1 + eps)^8 <= 24 q (1 + eps)^8 <= 24 q~ (1 + eps)^8 / (1 - eps)^4
-/// <= 24 (1 + 13 eps) q~. Shewchuk's test |det| > fl(insphere_a P~) is therefore implied by
-/// |det| > fl(c q~) whenever c (1 - eps) >= 24 insphere_a (1 + 13 eps) (1 + eps);
-/// c = 24 (16 + 1024 eps) eps (exactly representable) satisfies it with room to spare.
+/// three, then one product), so
+///   P~ <= P (1 + eps)^8 <= 24 q (1 + eps)^8 <= 24 q~ (1 + eps)^8 / (1 - eps)^4
+///      <= 24 (1 + 13 eps) q~.
+/// Shewchuk's test |det| > fl(insphere_a P~) is therefore implied by |det| > fl(c q~) whenever
+/// c (1 - eps) >= 24 insphere_a (1 + 13 eps) (1 + eps); c = 24 (16 + 1024 eps) eps (exactly
+/// representable) satisfies it with room to spare.
 inline constexpr double insphere_a_max = (384.0 + 24576.0 * epsilon) * epsilon;
 static_assert(insphere_a_max == 24 * ((16.0 + 1024.0 * epsilon) * epsilon), "exact constant");
 /// compare_distance: s1 = fl(dpx^2 + dpy^2) carries at most four roundings, so
@@ -82,9 +84,9 @@ inline constexpr double insphere_b = (5.0 + 72.0 * epsilon) * epsilon;
 /// subnormal). In stage A (predicates/stage_a.h) such an error, made at one product node of the
 /// tree, reaches the determinant multiplied by the magnitudes of the factors met on the way up
 /// to the root. With Z the sum of the |z| differences and L a bound on every lift (their sum,
-/// or insphere_a_max's lmax; computed in double), a difference is at most sqrt(L) <= 1 + L, a 2x2 minor at most L, a lift
-/// at most L, insphere's 3x3 minors at most 3 (1 + L) L; summed over the product nodes of each
-/// tree (formulas.h):
+/// or insphere_a_max's lmax; computed in double), a difference is at most sqrt(L) <= 1 + L, a
+/// 2x2 minor at most L, a lift at most L, insphere's 3x3 minors at most 3 (1 + L) L; summed over
+/// the product nodes of each tree (formulas.h):
 ///   orient2d          2 products, nothing above them:                  2 eta
 ///   compare_distance  4 squares, nothing above them:                   4 eta
 ///   orient3d          6 minor products x |z|, 3 products x 1:          (6 Z + 3) eta
@@ -94,7 +96,8 @@ inline constexpr double insphere_b = (5.0 + 72.0 * epsilon) * epsilon;
 ///                     x lift, 12 squares x 3x3 minor, 4 products x 1:  (24 + 12 + 36 + 4)
 ///                                                                      (1 + L)^2 eta
 /// so at most 76 s eta with s = 1, 1, 1 + Z, 1 + L, (1 + L)^2 respectively. The computed
-/// permanent may lose as much to underflow, which the relative bound (< 1) multiplies, and the
+/// permanent (or insphere's q~, whose four products are bounded the same way) may lose as much
+/// to underflow, which the relative bound (< 1) multiplies, and the
 /// computed factors carry O(eps) relative errors: a factor 4 covers both. The allowance
 /// underflow_unit * s is therefore a valid bound as long as 4 * 76 eta <= underflow_unit. We use
 /// 2^-1000 rather than 2^-1066 because it is a normal number (the latter is subnormal, and every
