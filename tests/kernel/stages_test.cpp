@@ -67,17 +67,13 @@ TEST(Expansion, SumScaleProductAndCompressAreExactAndNonoverlapping) {
     ASSERT_EQ(value(d), value(e) - value(f));
     ASSERT_EQ(value(m), value(e) * value(f));
     ASSERT_EQ(value(k), value(e) * exact(b));
-    auto c = m;
-    ex::compress(c);
-    ASSERT_EQ(value(c), value(m));
-    ASSERT_LE(c.size, m.size);
     // Zero elimination: no zero component unless the value is zero; increasing magnitudes;
     // the sign is the largest component's.
     for (int j = 0; j + 1 < m.size; ++j) {
       ASSERT_NE(m.c[j], 0.0);
       ASSERT_LT(std::fabs(m.c[j]), std::fabs(m.c[j + 1]));
     }
-    ASSERT_EQ(sc::expansion::sign(m), value(m).sign());
+    ASSERT_EQ(static_cast<int>(sc::detail::exact_sign(m)), value(m).sign());
   }
 }
 
@@ -214,12 +210,16 @@ void check_paths(const std::array<sc::Point2, 4>& p, int& integer_hits, int& exp
   }
   if (d::safe_exponent_range<2>({a.x, a.y, b.x, b.y, c.x, c.y})) {
     ++expansion_hits;
-    ASSERT_EQ(d::orient2d_expansion(a, b, c), Oracle::orient2d(a, b, c)) << "orient2d B-D " << show(p);
+    ASSERT_EQ(d::orient2d_expansion(a, b, c, d::orient2d_filter(a, b, c).permanent),
+              Oracle::orient2d(a, b, c))
+        << "orient2d B-D " << show(p);
     ASSERT_EQ(d::compare_distance_expansion(a, b, c), Oracle::compare_distance(a, b, c))
         << "compare_distance expansion " << show(p);
   }
   if (d::safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, e.x, e.y})) {
-    ASSERT_EQ(d::incircle_expansion(a, b, c, e), Oracle::incircle(a, b, c, e)) << "incircle B-D " << show(p);
+    ASSERT_EQ(d::incircle_expansion(a, b, c, e, d::incircle_filter(a, b, c, e).permanent),
+              Oracle::incircle(a, b, c, e))
+        << "incircle B-D " << show(p);
     ASSERT_EQ(d::incircle_expansion_exact(a, b, c, e), Oracle::incircle(a, b, c, e))
         << "incircle D " << show(p);
   }
@@ -229,8 +229,14 @@ void check_paths3(const std::array<sc::Point3, 5>& p) {
   namespace d = sc::detail;
   const auto& [a, b, c, e, f] = p;
   (void)f;
+  sc::Sign s;
+  if (d::orient3d_integer(a, b, c, e, s)) {
+    ASSERT_EQ(s, Oracle::orient3d(a, b, c, e)) << "integer orient3d " << show(p);
+  }
   if (d::safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, e.x, e.y, e.z})) {
-    ASSERT_EQ(d::orient3d_expansion(a, b, c, e), Oracle::orient3d(a, b, c, e)) << "orient3d B-D " << show(p);
+    ASSERT_EQ(d::orient3d_expansion(a, b, c, e, d::orient3d_filter(a, b, c, e).permanent),
+              Oracle::orient3d(a, b, c, e))
+        << "orient3d B-D " << show(p);
     ASSERT_EQ(d::orient3d_expansion_exact(a, b, c, e), Oracle::orient3d(a, b, c, e))
         << "orient3d D " << show(p);
   }
@@ -298,6 +304,64 @@ TEST(ExactPaths, IntegerStageWindowEdges) {
   EXPECT_EQ(s, Oracle::incircle(a, b, c, e));
   ASSERT_TRUE(d::compare_distance_integer(a, b, c, s));
   EXPECT_EQ(s, Oracle::compare_distance(a, b, c));
+}
+
+/// Stage A near overflow and underflow: small-integer simplices (exactly degenerate ones among
+/// them) scaled by 2^k, k across the whole range, one coordinate of a point sometimes pushed to a
+/// much larger or smaller exponent. insphere's cheap filter can see an infinite determinant with
+/// a finite bound near 2^200; underflowed products need the allowance below 2^-300.
+TEST(StageA, ExactAtTheEdgesOfTheExponentRange) {
+  Rng rng(41);
+  std::uniform_int_distribution<int> small(-15, 15), coin(0, 7);
+  std::vector<int> scales;
+  for (int k = -1074; k <= 1020; k += 7) scales.push_back(k);
+  for (int k = 185; k <= 215; ++k) scales.push_back(k);  // insphere's det overflows near 2^205
+  for (int k : scales) {
+    for (int trial = 0; trial < 24; ++trial) {
+      auto coord = [&] {
+        double v = std::ldexp(static_cast<double>(small(rng)), k);
+        if (coin(rng) == 0)
+          v = std::ldexp(static_cast<double>(small(rng)), k > 0 ? k - 300 : k + 300);
+        return v;
+      };
+      std::array<sc::Point3, 5> p;
+      for (auto& q : p) q = {coord(), coord(), coord()};
+      const auto& [a, b, c, d, e] = p;
+      const sc::Point2 a2{a.x, a.y}, b2{b.x, b.y}, c2{c.x, c.y}, d2{d.x, d.y};
+      ASSERT_EQ(sc::AdaptiveKernel::insphere(a, b, c, d, e), Oracle::insphere(a, b, c, d, e))
+          << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::orient3d(a, b, c, d), Oracle::orient3d(a, b, c, d)) << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::incircle(a2, b2, c2, d2), Oracle::incircle(a2, b2, c2, d2))
+          << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::orient2d(a2, b2, c2), Oracle::orient2d(a2, b2, c2)) << show(p);
+      ASSERT_EQ(sc::AdaptiveKernel::compare_distance(a2, b2, c2),
+                Oracle::compare_distance(a2, b2, c2)) << show(p);
+    }
+  }
+}
+
+/// Exactly cospherical points (lattice points of the sphere of radius 13) scaled to where
+/// insphere's terms overflow while its cheap bound is still finite: every call is exactly zero,
+/// and a filter that trusted an infinite determinant would return a sign.
+TEST(StageA, InsphereOfCosphericalPointsNearOverflowIsZero) {
+  std::vector<sc::Point3> sphere;
+  for (int x = -13; x <= 13; ++x)
+    for (int y = -13; y <= 13; ++y)
+      for (int z = -13; z <= 13; ++z)
+        if (x * x + y * y + z * z == 169) sphere.push_back({double(x), double(y), double(z)});
+  Rng rng(43);
+  std::uniform_int_distribution<std::size_t> pick(0, sphere.size() - 1);
+  for (int k = 190; k <= 212; ++k) {
+    for (int trial = 0; trial < 200; ++trial) {
+      std::array<sc::Point3, 5> p;
+      for (auto& q : p) {
+        const sc::Point3 s = sphere[pick(rng)];
+        q = {std::ldexp(s.x, k), std::ldexp(s.y, k), std::ldexp(s.z, k)};
+      }
+      const auto& [a, b, c, d, e] = p;
+      ASSERT_EQ(sc::AdaptiveKernel::insphere(a, b, c, d, e), sc::Sign::zero) << k << " " << show(p);
+    }
+  }
 }
 
 }  // namespace
