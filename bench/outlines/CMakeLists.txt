@@ -6,4 +6,4 @@ if(NOT CGAL_FOUND)
 endif()
 add_executable(sweepcircle_bench_outlines outlines.cpp)
 target_link_libraries(sweepcircle_bench_outlines PRIVATE sweepcircle_warnings
-  sweepcircle::triangulation sweepcircle_point_sets CGAL::CGAL)
+  sweepcircle::triangulation sweepcircle_point_sets CGAL::CGAL sweepcircle_bench_support)

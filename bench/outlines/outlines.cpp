@@ -14,8 +14,6 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -28,29 +26,15 @@
 #include <sweepcircle/point_sets.h>
 #include <sweepcircle/triangulation.h>
 
+#include "in_process.h"
+
 namespace {
 
 namespace ps = sweepcircle::point_sets;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
+using sweepcircle_bench::cpu_seconds;
+using sweepcircle_bench::median;
 
 const char* path_name(sweepcircle::Algorithm a) {
   return a == sweepcircle::Algorithm::sweep ? "sweep" : "incremental";
@@ -59,36 +43,26 @@ const char* path_name(sweepcircle::Algorithm a) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  std::vector<std::string> families = {"square_outline", "two_squares", "rectangle_outline", "circles",
-                                       "footprints",     "contours",    "boundary",          "nearly_collinear",
-                                       "ulp_lattice",    "subnormal_lattice", "far_point", "uniform",
-                                       "gaussian",       "clusters"};
-  std::vector<std::size_t> sizes = {10000, 100000, 1000000};
-  int reps = 3;
+  sweepcircle_bench::Runs runs{{"square_outline", "two_squares", "rectangle_outline", "circles", "footprints",
+                                 "contours", "boundary", "nearly_collinear", "ulp_lattice", "subnormal_lattice",
+                                 "far_point", "uniform", "gaussian", "clusters"},
+                                {10000, 100000, 1000000},
+                                3};
   std::string out_file;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--quick") sizes = {2000, 20000}, reps = 1;
-    else if (a == "--sizes") {
-      sizes.clear();
-      for (const std::string& s : split(value())) sizes.push_back(static_cast<std::size_t>(std::stod(s)));
-    } else if (a == "--reps") reps = std::max(1, std::stoi(value()));
-    else if (a == "--families") families = split(value());
-    else if (a == "--out") out_file = value();
-    else throw std::invalid_argument("unknown argument '" + a + "' (see the header of outlines.cpp)");
-  }
+  sweepcircle_bench::parse_runs(argc, argv, runs, "outlines.cpp", [&](const std::string& a, auto&& value) {
+    if (a != "--out") return false;
+    out_file = value();
+    return true;
+  });
+  const int reps = runs.reps;
 
   std::ostringstream md, dat;
   md << "| set | n | sweepcircle ns/pt | CGAL ns/pt | CGAL / sweepcircle | in-circle / site | flips / site | work / site | path |\n"
      << "|---|--:|--:|--:|--:|--:|--:|--:|---|\n";
   dat << "# family n ours_ns_per_point cgal_ns_per_point work_per_site incircle_per_site flips_per_site\n";
   int status = 0;
-  for (const std::string& name : families) {
-    for (std::size_t n : sizes) {
+  for (const std::string& name : runs.families) {
+    for (std::size_t n : runs.sizes) {
       const auto points = ps::generate(ps::parse_family(name), n, 1);
       std::vector<K::Point_2> cgal_points;
       cgal_points.reserve(n);

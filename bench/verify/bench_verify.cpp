@@ -7,11 +7,8 @@
 // median of --reps runs (CPU time), and the ratio verify / triangulate (issue 14 asks for at
 // most 1 at 1M points). The result must verify (exit 1 otherwise). No peer is needed: the
 // ratio is against our own triangulation, measured in the same run.
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cstdio>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,55 +17,28 @@
 #include <sweepcircle/triangulation.h>
 #include <sweepcircle/verify.h>
 
+#include "in_process.h"
+
 namespace {
 
 namespace ps = sweepcircle::point_sets;
 
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
+using sweepcircle_bench::cpu_seconds;
+using sweepcircle_bench::median;
 
 }  // namespace
 
 int main(int argc, char** argv) try {
-  std::vector<std::string> families = {"uniform", "gaussian", "clusters", "grid", "boundary", "square_outline",
-                                       "duplicates"};
-  std::vector<std::size_t> sizes = {100000, 1000000};
-  int reps = 5;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--quick") sizes = {2000, 20000}, reps = 1;
-    else if (a == "--sizes") {
-      sizes.clear();
-      for (const std::string& s : split(value())) sizes.push_back(static_cast<std::size_t>(std::stod(s)));
-    } else if (a == "--reps") reps = std::max(1, std::stoi(value()));
-    else if (a == "--families") families = split(value());
-    else throw std::invalid_argument("unknown argument '" + a + "' (see the header of bench_verify.cpp)");
-  }
+  sweepcircle_bench::Runs runs{{"uniform", "gaussian", "clusters", "grid", "boundary", "square_outline", "duplicates"},
+                                {100000, 1000000},
+                                5};
+  sweepcircle_bench::parse_runs(argc, argv, runs, "bench_verify.cpp", [](const std::string&, auto&&) { return false; });
+  const int reps = runs.reps;
 
   std::printf("| set | n | triangulate ns/pt | verify ns/pt | verify / triangulate |\n|---|--:|--:|--:|--:|\n");
   int status = 0;
-  for (const std::string& name : families) {
-    for (std::size_t n : sizes) {
+  for (const std::string& name : runs.families) {
+    for (std::size_t n : runs.sizes) {
       const auto points = ps::generate(ps::parse_family(name), n, 1);
       std::vector<double> build, check;
       for (int r = 0; r < reps; ++r) {

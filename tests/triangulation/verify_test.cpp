@@ -92,6 +92,18 @@ std::uint32_t flippable_edge(const Mesh& m) {
   return none;
 }
 
+// Replaces the two triangles of interior edge e (a, b, c) and (b, a, d) by (c, a, d) and
+// (d, b, c), and re-pairs the half-edges.
+void flip(Mesh& m, std::uint32_t e) {
+  const std::uint32_t t = m.halfedges[e];
+  const std::uint32_t a = m.triangles[e], b = m.triangles[Triangulation::next(e)];
+  const std::uint32_t c = m.triangles[Triangulation::prev(e)], d = m.triangles[Triangulation::prev(t)];
+  const std::uint32_t te = e / 3 * 3, tt = t / 3 * 3;
+  m.triangles[te] = c, m.triangles[te + 1] = a, m.triangles[te + 2] = d;
+  m.triangles[tt] = d, m.triangles[tt + 1] = b, m.triangles[tt + 2] = c;
+  m.halfedges = pair_halfedges(m.triangles);
+}
+
 std::size_t triangle_with_boundary_edges(const Mesh& m, int count) {
   for (std::size_t t = 0; t < m.triangles.size() / 3; ++t) {
     int b = 0;
@@ -340,13 +352,7 @@ TEST_F(VerifyRejects, BrokenHalfedges) {
 TEST_F(VerifyRejects, NonDelaunayEdgeFromOneFlip) {
   const std::uint32_t e = flippable_edge(m);
   ASSERT_NE(e, none);
-  const std::uint32_t t = m.halfedges[e];
-  const std::uint32_t a = m.triangles[e], b = m.triangles[Triangulation::next(e)];
-  const std::uint32_t c = m.triangles[Triangulation::prev(e)], d = m.triangles[Triangulation::prev(t)];
-  const std::uint32_t te = e / 3 * 3, tt = t / 3 * 3;
-  m.triangles[te] = c, m.triangles[te + 1] = a, m.triangles[te + 2] = d;
-  m.triangles[tt] = d, m.triangles[tt + 1] = b, m.triangles[tt + 2] = c;
-  m.halfedges = pair_halfedges(m.triangles);
+  flip(m, e);
   const VerifyReport r = check(m);
   EXPECT_TRUE(only(r, {ViolationKind::not_delaunay}));
   EXPECT_EQ(r.count(ViolationKind::not_delaunay), 1u);
@@ -718,13 +724,9 @@ TEST_F(VerifyLayers, AreaCatchesTrianglesCoveredTwice) {
 }
 
 TEST_F(VerifyLayers, DelaunayCatchesAFlippedEdge) {
-  const std::uint32_t e = flippable_edge(m), t = m.halfedges[e];
-  const std::uint32_t a = m.triangles[e], b = m.triangles[Triangulation::next(e)];
-  const std::uint32_t c = m.triangles[Triangulation::prev(e)], d = m.triangles[Triangulation::prev(t)];
-  const std::uint32_t te = e / 3 * 3, tt = t / 3 * 3;
-  m.triangles[te] = c, m.triangles[te + 1] = a, m.triangles[te + 2] = d;
-  m.triangles[tt] = d, m.triangles[tt + 1] = b, m.triangles[tt + 2] = c;
-  m.halfedges = pair_halfedges(m.triangles);
+  const std::uint32_t e = flippable_edge(m);
+  ASSERT_NE(e, none);
+  flip(m, e);
   EXPECT_TRUE(caught_by(layer_reports(m), delaunay_layer, ViolationKind::not_delaunay));
 }
 
