@@ -34,13 +34,13 @@ inline constexpr double insphere_a = (16.0 + 224.0 * epsilon) * epsilon;
 /// (CGAL's semi-static filter has this shape). Q >= P: a 2x2 minor's permanent is at most
 /// 2 mx my, a 3x3 minor's at most 6 mx my mz, a lift at most lmax, and there are four terms. The
 /// computed P carries at most 8 roundings on any path (formulas.h's tree: product, sum, times z,
-/// two sums, times a lift, two sums) and q~ = fl(fl(fl(mx my) mz) lmax) at most 4 (a lift
-/// three, then one product), so
-///   P~ <= P (1 + eps)^8 <= 24 q (1 + eps)^8 <= 24 q~ (1 + eps)^8 / (1 - eps)^4
-///      <= 24 (1 + 13 eps) q~.
+/// two sums, times a lift, two sums) and q~ = fl(fl(fl(mx my) mz) lmax) at most 6 (three in
+/// the computed lift, then three products), so
+///   P~ <= P (1 + eps)^8 <= 24 q (1 + eps)^8 <= 24 q~ (1 + eps)^8 / (1 - eps)^6
+///      <= 24 (1 + 15 eps) q~.
 /// Shewchuk's test |det| > fl(insphere_a P~) is therefore implied by |det| > fl(c q~) whenever
-/// c (1 - eps) >= 24 insphere_a (1 + 13 eps) (1 + eps); c = 24 (16 + 1024 eps) eps (exactly
-/// representable) satisfies it with room to spare.
+/// c (1 - eps) >= 24 insphere_a (1 + 15 eps) (1 + eps), about 24 (16 + 496 eps) eps;
+/// c = 24 (16 + 1024 eps) eps (exactly representable) satisfies it with room to spare.
 inline constexpr double insphere_a_max = (384.0 + 24576.0 * epsilon) * epsilon;
 static_assert(insphere_a_max == 24 * ((16.0 + 1024.0 * epsilon) * epsilon), "exact constant");
 /// compare_distance: s1 = fl(dpx^2 + dpy^2) carries at most four roundings, so
