@@ -304,7 +304,6 @@ struct State {
                                           ///< or twice the same way (empty: none is)
   std::vector<std::uint32_t> boundary;    ///< boundary: the cycle's vertices, if it is one cycle
   bool boundary_is_one_cycle = false;
-  bool convex = false;                    ///< convexity: the cycle is a convex polygon, once round
 
   bool active(std::size_t e) const { return triangle[e / 3] != tri_excluded && (overused.empty() || !overused[e]); }
   /// A boundary half-edge: in the topology, on no overused edge, and without a twin.
@@ -604,8 +603,7 @@ inline void check_boundary(const Input& in, Collector& out, State& st) {
 /// Convexity (on one boundary cycle): no right turn, no turning back, once round; then the
 /// triangle count 2m - b - 2 and, when `every_point` (else the caller has proved it), every
 /// distinct point inside or on the boundary.
-inline void check_convexity(const Input& in, Collector& out, State& st, bool every_point) {
-  st.convex = false;
+inline void check_convexity(const Input& in, Collector& out, const State& st, bool every_point) {
   if (!st.boundary_is_one_cycle) return;
   const std::vector<std::uint32_t>& cycle = st.boundary;
   const Point2* points = in.points;
@@ -640,7 +638,6 @@ inline void check_convexity(const Input& in, Collector& out, State& st, bool eve
     out.add(ViolationKind::boundary_not_convex,
             "the boundary turns left everywhere but winds around " + num(direction_changes / 2) + " times", {});
   }
-  st.convex = convex;
 
   const std::size_t T = in.triangle_count, m = st.vertex_count;
   if (m >= 2 && T + b + 2 != 2 * m) {
