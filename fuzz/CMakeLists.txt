@@ -80,6 +80,12 @@ sweepcircle_add_fuzzer(work_bound SOURCES work_bound.cpp LIBS sweepcircle::trian
 # The constrained triangulation target (issue 10).
 sweepcircle_add_fuzzer(constrained SOURCES constrained.cpp LIBS sweepcircle::triangulation)
 
+# Quality meshing on the constrained triangulations (refine(), issue 11).
+sweepcircle_add_fuzzer(refine SOURCES refine.cpp LIBS sweepcircle::triangulation)
+
+# The verifier itself: corrupted triangulations judged by verify() and by the definition.
+sweepcircle_add_fuzzer(verify SOURCES verify.cpp LIBS sweepcircle::triangulation)
+
 # The command-line tool's readers, compiled into the target itself so that they carry the
 # target's instrumentation and sanitizers. They are part of tools/, so no tools, no target.
 if(SWEEPCIRCLE_BUILD_TOOLS)

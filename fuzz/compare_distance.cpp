@@ -17,5 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (free_function != adaptive)
     fuzz::report_mismatch("compare_distance (free function)", d, static_cast<int>(free_function),
                           static_cast<int>(adaptive));
+  // The stage that decided; a filter decision must be the plain float determinant's sign.
+  AdaptiveStage stage{};
+  const Sign staged = AdaptiveKernel::compare_distance(d.p2(0), d.p2(1), d.p2(2), stage);
+  fuzz::check_stage("compare_distance", d, staged, adaptive, stage,
+                    FloatKernel::compare_distance(d.p2(0), d.p2(1), d.p2(2)), exact);
   return 0;
 }

@@ -12,9 +12,8 @@
 //     (the whole convex hull, and the exterior eaten), or throws anything but a SegmentError
 //     naming two segments (a split it cannot do).
 //
-// Input: byte 0 the mode, byte 1 the point count (up to 255), byte 2 the segment count; then
-// the points (mode 0: a small lattice, every degeneracy; mode 1: raw IEEE bits; mode 2: a
-// lattice nudged by a few ulps), then the segments' endpoint indices, one byte each.
+// Input: a planar straight-line graph as pslg_input.h decodes it (up to 255 points and segments;
+// a lattice, raw IEEE bits, or a lattice nudged by a few ulps).
 #include <sweepcircle/constrained.h>
 
 #include <algorithm>
@@ -25,7 +24,7 @@
 #include <exception>
 #include <vector>
 
-#include "fuzz_input.h"
+#include "pslg_input.h"
 
 namespace {
 
@@ -104,25 +103,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   g_data = data;
   g_size = size;
   ByteReader in(data, size);
-  const int mode = in.u8() % 3;
-  const std::size_t n = in.u8(), m = in.u8();
-  std::vector<Point2> p(n);
-  for (Point2& q : p) {
-    switch (mode) {
-      case 0: q = {double(in.u8() % 9), double(in.u8() % 9)}; break;
-      case 1: q = {in.raw_double(), in.raw_double()}; break;
-      default: {
-        const double x = double(in.u8() % 7), y = double(in.u8() % 7);
-        q = {sweepcircle::fuzz::nudge(x, sweepcircle::fuzz::nudge_amount(in)),
-             sweepcircle::fuzz::nudge(y, sweepcircle::fuzz::nudge_amount(in))};
-      }
-    }
-  }
+  const sweepcircle::fuzz::Pslg g = sweepcircle::fuzz::read_pslg(in);
+  const std::vector<Point2>& p = g.points;
+  const std::vector<Segment>& s = g.segments;
+  const std::size_t n = p.size(), m = s.size();
+  const bool finite = g.finite;
   if (n == 0) return 0;
-  std::vector<Segment> s(m);
-  for (Segment& g : s) g = {static_cast<std::uint32_t>(in.u8() % n), static_cast<std::uint32_t>(in.u8() % n)};
-  bool finite = true;
-  for (const Point2& q : p) finite = finite && std::isfinite(q.x) && std::isfinite(q.y);
 
   // Two segments cross when their interiors meet in one point that is not an input vertex: a
   // vertex there splits both (the pieces only touch), as when two diagonals meet at a centre.

@@ -8,11 +8,14 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 build=${1:-$root/build/fuzz-coverage}
 flags="-fprofile-instr-generate -fcoverage-mapping"
+# Only the fuzz targets are built: no C API (its Fortran test would get these clang-only flags),
+# no Python bindings.
 mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$(command -v clang++-14 || command -v clang++)" \
   -DCMAKE_C_COMPILER="$(command -v clang-14 || command -v clang)" \
   -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
-  -DSWEEPCIRCLE_BUILD_TESTS=ON -DSWEEPCIRCLE_BUILD_BENCH=OFF > "$build/configure.log" 2>&1 ||
+  -DSWEEPCIRCLE_BUILD_TESTS=ON -DSWEEPCIRCLE_BUILD_BENCH=OFF \
+  -DSWEEPCIRCLE_BUILD_CAPI=OFF -DSWEEPCIRCLE_BUILD_PYTHON=OFF > "$build/configure.log" 2>&1 ||
   { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" --target fuzzers -j "${JOBS:-2}" > "$build/build.log" 2>&1 ||
   { tail -30 "$build/build.log" >&2; exit 1; }

@@ -422,4 +422,21 @@ template <class D>
   std::abort();
 }
 
+/// The staged overload of a predicate reports which stage decided. It must give the same sign;
+/// and when the filter decided, the plain float determinant (FloatKernel: the same tree, rounded
+/// the same way) must have the exact sign -- the filter's error bound at work.
+template <class D>
+void check_stage(const char* predicate, const D& d, Sign staged, Sign adaptive, AdaptiveStage stage,
+                 Sign plain_float, Sign exact) {
+  char what[96];
+  if (staged != adaptive) {
+    std::snprintf(what, sizeof what, "%s (staged overload vs AdaptiveKernel)", predicate);
+    report_mismatch(what, d, static_cast<int>(staged), static_cast<int>(adaptive));
+  }
+  if (stage == AdaptiveStage::filter && plain_float != exact) {
+    std::snprintf(what, sizeof what, "%s (the filter certified a wrong float sign)", predicate);
+    report_mismatch(what, d, static_cast<int>(plain_float), static_cast<int>(exact));
+  }
+}
+
 }  // namespace sweepcircle::fuzz

@@ -17,5 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (free_function != adaptive)
     fuzz::report_mismatch("insphere (free function)", d, static_cast<int>(free_function),
                           static_cast<int>(adaptive));
+  // The stage that decided; a filter decision must be the plain float determinant's sign.
+  AdaptiveStage stage{};
+  const Sign staged = AdaptiveKernel::insphere(d.p3(0), d.p3(1), d.p3(2), d.p3(3), d.p3(4), stage);
+  fuzz::check_stage("insphere", d, staged, adaptive, stage,
+                    FloatKernel::insphere(d.p3(0), d.p3(1), d.p3(2), d.p3(3), d.p3(4)), exact);
   return 0;
 }

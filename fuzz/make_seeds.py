@@ -153,12 +153,45 @@ def write_seeds(target, seeds):
             f.write(data)
     print(target, len(os.listdir(d)))
 
+def pslg_seeds(tails):
+    """fuzz/pslg_input.h's format (refine, verify): mode, point count, segment count, points,
+    segment ends; each graph once with every tail (the target's own bytes) in `tails`."""
+    def lattice(points, segments):  # mode 0: coordinates 0..8
+        return (bytes([0, len(points), len(segments)]) + bytes(c for p in points for c in p) +
+                bytes(i for g in segments for i in g))
+    def raw_graph(points, segments):  # mode 1: IEEE bits
+        return (bytes([1, len(points), len(segments)]) + b"".join(struct.pack("<dd", x, y) for x, y in points) +
+                bytes(i for g in segments for i in g))
+    square = [(0, 0), (8, 0), (8, 8), (0, 8)]
+    ring = [(0, 1), (1, 2), (2, 3), (3, 0)]
+    plate = square + [(3, 3), (5, 3), (5, 5), (3, 5)]                  # a square with a square hole
+    plate_segments = ring + [(4, 5), (5, 6), (6, 7), (7, 4)]
+    sliver = [(0, 0), (8, 1), (8, 0), (4, 4)]                          # two segments at ~7 degrees
+    grid = [(x, y) for y in range(0, 9, 2) for x in range(0, 9, 2)]    # cocircular everywhere
+    graphs = [lattice(square, ring), lattice(square + [(4, 4)], ring + [(0, 4), (1, 4)]),
+              lattice(plate, plate_segments), lattice(sliver, [(0, 1), (0, 2)]),
+              lattice(grid, [(0, 24), (4, 20)]),                        # the diagonals cross
+              lattice(square + [(4, 0), (4, 8)], ring + [(4, 5)])]      # a vertex on a segment
+    for scale in (2.0 ** -1000, 2.0 ** 1000, 2.0 ** -1070):
+        graphs.append(raw_graph([(x * scale, y * scale) for x, y in plate], plate_segments))
+    graphs.append(bytes([2, 30, 6]) + bytes(random.Random(3).randrange(256) for _ in range(140)))
+    return [g + t for g in graphs for t in tails]
+
 def main():
     write_dictionary()
     rng = random.Random(20261213)
     for target in BASES:
         write_seeds(target, seeds_for(target, rng))
     write_seeds("triangulation", triangulation_seeds(random.Random(7)))
+    # refine: angle byte (degrees (b + 20) % 35), flags (1 plain circumcentres, 2 protected
+    # boundary, 4 * domain rule, 16 area bound), area divisor.
+    write_seeds("refine", pslg_seeds([b"", bytes([13, 0]), bytes([10, 4]), bytes([0, 16 + 8, 7]),
+                                      bytes([5, 1 + 2 + 4]), bytes([14, 4])]))
+    # verify: corruption count, per corruption (triangle, edge, kind), then how halfedges are given
+    # (0 re-paired, 1 stale, 2 none).
+    write_seeds("verify", pslg_seeds([b"", bytes([1, 0, 0, 0, 0]), bytes([1, 1, 0, 1, 1, 3, 5]),
+                                      bytes([1, 2, 1, 4, 0]), bytes([2, 0, 0, 3, 1, 1, 5, 2]),
+                                      bytes([1, 0, 2, 2, 0]), bytes([1, 3, 1, 0, 1])]))
 
 if __name__ == "__main__":
     main()

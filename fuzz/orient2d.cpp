@@ -17,5 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (free_function != adaptive)
     fuzz::report_mismatch("orient2d (free function)", d, static_cast<int>(free_function),
                           static_cast<int>(adaptive));
+  // The stage that decided; a filter decision must be the plain float determinant's sign.
+  AdaptiveStage stage{};
+  const Sign staged = AdaptiveKernel::orient2d(d.p2(0), d.p2(1), d.p2(2), stage);
+  fuzz::check_stage("orient2d", d, staged, adaptive, stage,
+                    FloatKernel::orient2d(d.p2(0), d.p2(1), d.p2(2)), exact);
   return 0;
 }

@@ -17,5 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (free_function != adaptive)
     fuzz::report_mismatch("orient3d (free function)", d, static_cast<int>(free_function),
                           static_cast<int>(adaptive));
+  // The stage that decided; a filter decision must be the plain float determinant's sign.
+  AdaptiveStage stage{};
+  const Sign staged = AdaptiveKernel::orient3d(d.p3(0), d.p3(1), d.p3(2), d.p3(3), stage);
+  fuzz::check_stage("orient3d", d, staged, adaptive, stage,
+                    FloatKernel::orient3d(d.p3(0), d.p3(1), d.p3(2), d.p3(3)), exact);
   return 0;
 }

@@ -267,6 +267,24 @@ TEST(Refine, PointAHairOffASegmentTerminates) {
   for (const auto& r : out.stats.reported) EXPECT_EQ(r.reason, UnfixableReason::small_input_angle);
 }
 
+TEST(Refine, SliverWhoseRoundedCrossProductVanishes) {
+  // Found by fuzz/refine.cpp: coordinates from 2^1003 down to subnormals; a triangle exactly
+  // counter-clockwise but so thin that the cross product of its scaled edge vectors rounds to
+  // zero: the circumcentre divided by zero (a UBSan float-divide-by-zero), now the off-centre.
+  const double big = std::ldexp(1.0, 1003), half = std::ldexp(1.0, -511);
+  const double s895 = -std::ldexp(1.0 + 0x7e * std::ldexp(1.0, -52), -895);
+  const double s703 = -std::ldexp(1.0 + 0x7e * std::ldexp(1.0, -52), -703);
+  const std::vector<Point2> p = {{0, 0}, {big, 0}, {big, -(1 + 0x008 * std::ldexp(1.0, -12)) * half},
+                                 {0x7e * std::ldexp(1.0, -1074), -half}, {s895, s895}, {s703, s895},
+                                 {s703, s703}, {s895, s703}};
+  const std::vector<Segment> s = {{6, 0}, {1, 1}, {2, 2}, {3, 3}, {0, 4}, {5, 5}, {6, 6}, {7, 7}};
+  RefineOptions q = quality(24, 0, 400);
+  q.protect_boundary = true;
+  const Refined out = refine_checked(p, s, ConstrainedOptions{}, q);
+  EXPECT_REFINED(out);
+  for (const Point2& v : out.mesh.vertices) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
+}
+
 TEST(Refine, NoBoundsAddNothing) {
   const Pslg g = plate_with_holes();
   const Refined out = refine_checked(g.points, g.segments, exterior_removed(g.holes), quality(0));

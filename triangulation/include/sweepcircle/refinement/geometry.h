@@ -151,7 +151,11 @@ inline Point2 steiner_point(const Point2& p, const Point2& q, const Point2& r, d
   const Point2 d = f.to_frame(q), e = f.to_frame(r);
   const double den = 2 * cross(d, e);
   const double dd = dot(d, d), ee = dot(e, e);
-  Point2 c{(e.y * dd - d.y * ee) / den, (d.x * ee - e.x * dd) / den};
+  // A sliver so thin that its rounded cross product vanishes (the triangle itself is exactly
+  // counter-clockwise): its circumcentre is out of reach, the off-centre (when asked for) is
+  // still finite and nearer; with circumcentres only the caller gets an infinite point.
+  Point2 c{HUGE_VAL, HUGE_VAL};
+  if (den != 0) c = {(e.y * dd - d.y * ee) / den, (d.x * ee - e.x * dd) / den};
   if (off_constant > 0) {
     const Point2 mid{0.5 * d.x, 0.5 * d.y};
     const Point2 off{mid.x - off_constant * d.y, mid.y + off_constant * d.x};
