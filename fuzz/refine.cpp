@@ -37,7 +37,7 @@ using sweepcircle::Segment;
 using sweepcircle::fuzz::ByteReader;
 
 // Keeps every input well under a second under ASan (a few ms on average).
-constexpr std::size_t steiner_budget = 400;
+constexpr std::size_t steiner_budget = 200;
 // Inputs up to this many points are refined twice (determinism).
 constexpr std::size_t twice_limit = 16;
 
