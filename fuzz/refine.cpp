@@ -16,7 +16,8 @@
 // Input: a planar straight-line graph as pslg_input.h decodes it, then the options: the angle
 // bound (0-34 degrees, 20 when the input is exhausted: up to ~33 refinement terminates, above it
 // only the budget stops), a flags byte (off-centres, protected boundary, the domain rule, an
-// area bound) and the area bound as a fraction of the bounding box's area.
+// area bound), the area bound as a fraction of the bounding box's area, then up to three hole
+// seeds and up to three region seeds (each at the centroid of three input points).
 #include <sweepcircle/constrained.h>
 #include <sweepcircle/refinement.h>
 
@@ -85,6 +86,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     // May overflow to inf (no bound) or underflow to 0 (no bound): both are defined options.
     q.max_area = (x1 - x0) * (y1 - y0) / (1 + in.u8() % 64);
+  }
+  // Hole and region seeds at centroids of three input points (inside a triangle, on a segment or
+  // a vertex, outside every triangle: each is defined); a region's area bound as a fraction of
+  // the global one.
+  const auto centroid = [&] {
+    const Point2 &a = p[in.u8() % p.size()], &b = p[in.u8() % p.size()], &c = p[in.u8() % p.size()];
+    return Point2{a.x / 3 + b.x / 3 + c.x / 3, a.y / 3 + b.y / 3 + c.y / 3};
+  };
+  for (int k = in.u8() % 4; k > 0; --k) o.holes.push_back(centroid());
+  for (int k = in.u8() % 4; k > 0; --k) {
+    const Point2 at = centroid();
+    o.regions.push_back({at, double(k), q.max_area / (1 + in.u8() % 4)});
   }
 
   sweepcircle::ConstrainedTriangulation r;

@@ -285,6 +285,29 @@ TEST(Refine, SliverWhoseRoundedCrossProductVanishes) {
   for (const Point2& v : out.mesh.vertices) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
 }
 
+TEST(Refine, BoundarySplitsNeverGrowTheDomainOverAHoleSeed) {
+  // Found by fuzz/refine.cpp: a nearly vertical segment at subnormal x (7-5) bounds a hole whose
+  // seed lies 1,667 subnormal units from it. Its split points snapped to x of point 7 (the frame,
+  // scaled by y ~ 1e301, underflowed x), so a bent piece passed beyond the seed and the seed
+  // ended inside a kept triangle. Now split points keep each coordinate's own precision and a
+  // boundary segment is split only on its line or on the kept side.
+  const std::vector<Point2> p = {{0, 0},
+                                 {0x1.030000b7e1f00p-1017, 0x1.49d1700000000p-977},
+                                 {0x1.8000000006020p+1001, 0x1.4000000000000p+1002},
+                                 {0x1.8000000000000p+1001, 0x1.400000000001dp+1002},
+                                 {0x1.4000000000000p+1002, 0x1.d000000000000p-1022},
+                                 {0x0.07e9400000000p-1022, 0x0.07e9400000000p-1022},
+                                 {0x0.07e8800000000p-1022, 0x1.07e9400000000p-1007},
+                                 {0x0.0602002e49d17p-1022, 0x1.8040707060605p+1001}};
+  const std::vector<Segment> s = {{4, 6}, {0, 1}, {7, 5}, {4, 2}};
+  ConstrainedOptions domain;
+  domain.crossings = sweepcircle::CrossingPolicy::split;  // 4-6 crosses 7-5
+  domain.holes = {{0x0.07465564c345cp-1022, 0x1.002af5a040403p+1000}};
+  domain.regions = {{{0x1.aaaaaaaaaaaabp+1000, 0x0.9aaaaaaaaaaabp-1022}, 3, 0}, {{0, 0}, 2, 0}, {{0, 0}, 1, 0}};
+  const Refined out = refine_checked(p, s, domain, quality(20, 0, 200));
+  EXPECT_REFINED(out);
+}
+
 TEST(Refine, NoBoundsAddNothing) {
   const Pslg g = plate_with_holes();
   const Refined out = refine_checked(g.points, g.segments, exterior_removed(g.holes), quality(0));

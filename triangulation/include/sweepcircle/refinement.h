@@ -30,10 +30,13 @@
 // input segment's line. When a double exactly on the line and strictly inside the subsegment
 // lies within one ulp per coordinate of that point, it is used (always for axis-parallel
 // segments, often for others); otherwise the rounded point is used, off the segment by at most
-// about two ulps of the larger coordinate per coordinate (the rounding of the projection; the
-// deviation does not grow with repeated splits because every split point is projected onto the
-// original line). The subsegments then replace the segment: the mesh stays a valid CDT of its
-// vertices and subsegments. Under DomainRule::convex_hull an edge of the hull is only split on
+// about two ulps per coordinate, each of that coordinate's own magnitude along the segment (the
+// rounding of the projection, computed per coordinate, so a nearly vertical segment at tiny x
+// keeps its x; the deviation does not grow with repeated splits because every split point is
+// projected onto the original line). A segment on the domain's boundary (a hole or the eaten
+// exterior on one side) takes only points on its line or on the kept side, so the domain never
+// grows into what was eaten. The subsegments then replace the segment: the mesh stays a valid
+// CDT of its vertices and subsegments. Under DomainRule::convex_hull an edge of the hull is only split on
 // its line or just outside it with the hull still convex (the domain is the convex hull of the
 // vertices); where no such double exists, the triangles needing that split are reported.
 #pragma once

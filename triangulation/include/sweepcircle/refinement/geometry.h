@@ -174,7 +174,19 @@ inline Point2 point_along(const Point2& u, const Point2& w, double t, const Poin
   const double bb = dot(fb, fb);
   if (!(bb > 0)) return f.from_frame(x);
   const double s = dot(x, fb) / bb;
+  // The point a + s (b - a) per coordinate, each rounded relative to its own magnitude: in the
+  // frame, scaled by the larger extent, a coordinate whose extent is 2^-1000 times smaller
+  // (a nearly vertical segment at subnormal x) would underflow and snap to a's.
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  if (std::isfinite(dx) && std::isfinite(dy)) return {a.x + s * dx, a.y + s * dy};
   return f.from_frame({s * fb.x, s * fb.y});
+}
+
+/// v moved by k ulps (towards +inf for k > 0).
+inline double ulps_away(double v, int k) {
+  for (; k > 0; --k) v = std::nextafter(v, HUGE_VAL);
+  for (; k < 0; ++k) v = std::nextafter(v, -HUGE_VAL);
+  return v;
 }
 
 /// Length of u-w (no overflow, no underflow: hypot).

@@ -237,11 +237,13 @@ class Refiner {
     }
     const Point2 target = point_along(pu, pw, split_fraction(u, w), a, b);
     if (!std::isfinite(target.x) || !std::isfinite(target.y)) return fail_split(e);
-    // The doubles within an ulp of target, strictly inside u-w: those exactly on the input line
-    // first, then (not on a hull edge) the others, nearest first; the first whose cavity is
-    // valid is inserted. An edge of the convex hull (the whole hull is the domain) takes a point
-    // on its line, or outside it with the hull still convex at both ends, so the mesh stays a
-    // triangulation of the convex hull of its vertices.
+    // The doubles within an ulp of target, strictly inside u-w (for a segment on the domain's
+    // boundary, when none of them may be used, the nearest ring of up to max_ring ulps with
+    // one): those exactly on the input line first, then the others, nearest first; the first
+    // whose cavity is valid is inserted. An edge of the convex hull (the whole hull is the
+    // domain) takes a point on its line, or outside it with the hull still convex at both ends,
+    // so the mesh stays a triangulation of the convex hull of its vertices. (Wider rings on hull
+    // edges made guitar_no_box of the CDT fixtures refine without end: not used there.)
     const bool up = lexicographically_less(pu, pw);
     const Point2 &lo = up ? pu : pw, &hi = up ? pw : pu;
     const bool hull_edge = boundary && (full_hull_ || s == none);
@@ -249,25 +251,41 @@ class Refiner {
     for (std::size_t i = 0; boundary && i < r_.hull.size(); ++i)
       if (r_.hull[i] == u && r_.hull[(i + 1) % r_.hull.size()] == w) hull_at = i;
     if (hull_edge && hull_at == r_.hull.size()) return fail_split(e);
+    // The side of the input line the kept triangle of e lies on (its apex's).
+    const Sign kept_side = boundary ? mesh_.orient(a, b, mesh_.point(mesh_.vertex(prev(e)))) : Sign::zero;
     candidates_.clear();
-    const double xs[3] = {target.x, std::nextafter(target.x, -HUGE_VAL), std::nextafter(target.x, HUGE_VAL)};
-    const double ys[3] = {target.y, std::nextafter(target.y, -HUGE_VAL), std::nextafter(target.y, HUGE_VAL)};
-    for (const double cx : xs)
-      for (const double cy : ys) {
-        const Point2 c{cx, cy};
-        if (!std::isfinite(cx) || !std::isfinite(cy)) continue;
-        if (!lexicographically_less(lo, c) || !lexicographically_less(c, hi)) continue;
-        const bool on_line = mesh_.orient(a, b, c) == Sign::zero;
-        if (hull_edge) {
-          const std::size_t H = r_.hull.size();
-          const Point2 &z = mesh_.point(r_.hull[(hull_at + H - 1) % H]), &y = mesh_.point(r_.hull[(hull_at + 2) % H]);
-          const Sign side = mesh_.orient(pu, pw, c);
-          if (side == Sign::positive) continue;
-          if (side == Sign::negative && (mesh_.orient(z, pu, c) != Sign::positive || mesh_.orient(c, pw, y) != Sign::positive))
-            continue;
-        }
-        candidates_.push_back({on_line ? 0.0 : 1.0, std::abs(cx - target.x) + std::abs(cy - target.y), c});
+    const auto consider = [&](const Point2& c) {
+      if (!std::isfinite(c.x) || !std::isfinite(c.y)) return;
+      if (!lexicographically_less(lo, c) || !lexicographically_less(c, hi)) return;
+      const Sign line_side = mesh_.orient(a, b, c);
+      // A segment on the domain's boundary (one side eaten: a hole, the exterior) takes a point
+      // on the kept side of the subsegment, or beyond it but not beyond the input line: the
+      // kept domain never reaches past the segment into what was eaten (a hole seed a few
+      // ulps from a segment stays eaten).
+      if (boundary && !hull_edge && mesh_.orient(pu, pw, c) == Sign::negative &&
+          (kept_side == Sign::zero || (line_side != Sign::zero && line_side != kept_side)))
+        return;
+      if (hull_edge) {
+        const std::size_t H = r_.hull.size();
+        const Point2 &z = mesh_.point(r_.hull[(hull_at + H - 1) % H]), &y = mesh_.point(r_.hull[(hull_at + 2) % H]);
+        const Sign side = mesh_.orient(pu, pw, c);
+        if (side == Sign::positive) return;
+        if (side == Sign::negative && (mesh_.orient(z, pu, c) != Sign::positive || mesh_.orient(c, pw, y) != Sign::positive))
+          return;
       }
+      candidates_.push_back({line_side == Sign::zero ? 0.0 : 1.0, std::abs(c.x - target.x) + std::abs(c.y - target.y), c});
+    };
+    // Rings of doubles around target, one ulp per coordinate wider each: the rounded projection
+    // can be a few ulps off the line (then the ring of one ulp may lie wholly beyond it).
+    // (Offsets in the order 0, -1, +1, -2, +2, ...: the sort below is not stable, and its ties
+    // decide between equally near candidates.)
+    const auto offset = [](int k) { return k % 2 ? -(k + 1) / 2 : k / 2; };
+    const int rings = boundary && !hull_edge ? max_ring : 1;
+    for (int r = 1; r <= rings && candidates_.empty(); ++r)
+      for (int i = 0; i <= 2 * r; ++i)
+        for (int j = 0; j <= 2 * r; ++j)
+          if (r == 1 || std::max(i, j) >= 2 * r - 1)
+            consider({ulps_away(target.x, offset(i)), ulps_away(target.y, offset(j))});
     std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& p, const Candidate& q) {
       return p.off_line != q.off_line ? p.off_line < q.off_line : p.distance < q.distance;
     });
@@ -394,6 +412,8 @@ class Refiner {
   std::set<std::uint64_t> failed_splits_;
   std::map<Key, UnfixableReason> reasons_;
   std::vector<std::uint32_t> encroached_scratch_;
+  /// The widest ring of split point candidates around the rounded projection (ulps).
+  static constexpr int max_ring = 4;
   struct Candidate {
     double off_line, distance;
     Point2 point;
