@@ -337,4 +337,53 @@ RC_GTEST_PROP(RefineProperty, ValidBoundedAndConforming, (std::uint64_t seed)) {
   RC_CLASSIFY(out.stats.budget_reached, "budget reached");
 }
 
+// Encroachment (diametral circle and lens) against rationals, on every scale: the integer path
+// after the filter must give the sign the rational evaluation gives (an independent oracle).
+TEST(RefineGeometry, EncroachmentIsExactOnEveryScale) {
+  using Q = sweepcircle::DefaultExactRational;
+  const auto ex = [](double v) { return sweepcircle::detail::exact_rational<Q>(v); };
+  const auto dot = [&](const Point2& a, const Point2& b, const Point2& x) {
+    return (ex(a.x) - ex(x.x)) * (ex(b.x) - ex(x.x)) + (ex(a.y) - ex(x.y)) * (ex(b.y) - ex(x.y));
+  };
+  const auto length2 = [&](const Point2& a, const Point2& x) {
+    return (ex(a.x) - ex(x.x)) * (ex(a.x) - ex(x.x)) + (ex(a.y) - ex(x.y)) * (ex(a.y) - ex(x.y));
+  };
+  std::mt19937_64 rng(20261220);
+  const auto coordinate = [&](int e) {  // a small integer, or a random mantissa, times 2^e
+    const double m = rng() % 2 ? double(int(rng() % 17) - 8) : std::ldexp(double(rng() >> 11), -53);
+    return std::ldexp(m, e);
+  };
+  std::size_t zero = 0, inside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // One exponent for the triple (integer configurations: exactly on the circle often) or one
+    // per coordinate (from subnormal to near overflow).
+    const int common = int(rng() % 2000) - 1074;
+    const auto e = [&] { return i % 2 ? common : int(rng() % 2000) - 1074; };
+    Point2 a{coordinate(e()), coordinate(e())}, b{coordinate(e()), coordinate(e())};
+    Point2 x{coordinate(e()), coordinate(e())};
+    if (i % 4 == 0) {  // x exactly on the diametral circle (a Pythagorean triple), any scale
+      const int triples[3][3] = {{5, 3, 4}, {13, 5, 12}, {25, 7, 24}};
+      const int* t = triples[rng() % 3];
+      const double sx = rng() % 2 ? 1 : -1, sy = rng() % 2 ? 1 : -1;
+      a = {std::ldexp(-t[0], common), 0};
+      b = {std::ldexp(t[0], common), 0};
+      x = {std::ldexp(sx * t[1], common), std::ldexp(sy * t[2], common)};
+      if (rng() % 2) std::swap(x.x, x.y), std::swap(a.x, a.y), std::swap(b.x, b.y);
+    }
+    const Q d = dot(a, b, x);
+    zero += d == 0;
+    inside += d < 0;
+    ASSERT_EQ(sweepcircle::refinement_detail::encroaches(a, b, x), d < 0)
+        << std::hexfloat << a.x << " " << a.y << " " << b.x << " " << b.y << " " << x.x << " " << x.y;
+    for (const double theta : {20.0, 30.0, 33.0}) {
+      const double lens = sweepcircle::refinement_detail::lens_constant(theta);
+      const bool expected = d < 0 && d * d >= ex(lens) * length2(a, x) * length2(b, x);
+      ASSERT_EQ(sweepcircle::refinement_detail::encroaches_lens(a, b, x, lens), expected)
+          << theta << std::hexfloat << " " << a.x << " " << a.y << " " << b.x << " " << b.y << " " << x.x << " " << x.y;
+    }
+  }
+  EXPECT_GT(zero, 1000u);   // on the circle: the filter cannot decide
+  EXPECT_GT(inside, 1000u);
+}
+
 }  // namespace

@@ -25,7 +25,7 @@ inline std::uint32_t next(std::uint32_t e) { return Triangulation::next(e); }
 inline std::uint32_t prev(std::uint32_t e) { return Triangulation::prev(e); }
 
 /// Whether x lies strictly inside the diametral circle of a-b (Ruppert's encroachment): the
-/// sign of (a - x) . (b - x), negative inside. Exact: a floating-point filter, then rationals.
+/// sign of (a - x) . (b - x), negative inside. Exact: a floating-point filter, then integers.
 inline bool encroaches(const Point2& a, const Point2& b, const Point2& x) {
   const double t1 = (a.x - x.x) * (b.x - x.x), t2 = (a.y - x.y) * (b.y - x.y);
   const double magnitude = std::abs(t1) + std::abs(t2);
@@ -36,10 +36,12 @@ inline bool encroaches(const Point2& a, const Point2& b, const Point2& x) {
     const double d = t1 + t2;
     if (std::abs(d) > 8 * eps * magnitude) return d < 0;
   }
-  using Q = DefaultExactRational;
-  const auto ex = [](double v) { return detail::exact_rational<Q>(v); };
-  const Q qx = ex(x.x), qy = ex(x.y);
-  const Q dot = (ex(a.x) - qx) * (ex(b.x) - qx) + (ex(a.y) - qy) * (ex(b.y) - qy);
+  // Exactly: the six doubles as integers after scaling by the smallest power of two among them
+  // (a positive factor squared: the sign stays). No rationals: their gcds took seconds on
+  // coordinates from 2^-1074 to 2^1023 without GMP (a timeout of fuzz/refine.cpp).
+  using Z = DefaultExactInteger;
+  const auto v = detail::exact_values<Z, 6>({a.x, a.y, b.x, b.y, x.x, x.y});
+  const Z dot = (v[0] - v[4]) * (v[2] - v[4]) + (v[1] - v[5]) * (v[3] - v[5]);
   return dot < 0;
 }
 
@@ -57,7 +59,7 @@ inline double lens_constant(double theta_degrees) {
 /// that sees a-b under more than 180 - 2 theta: far fewer segment splits (and triangles) at high
 /// angle bounds than the circle, as Triangle's default.
 /// lens < 0: the diametral circle (encroaches). Exact for the double `lens`: a floating-point
-/// filter, then rationals.
+/// filter, then integers.
 inline bool encroaches_lens(const Point2& a, const Point2& b, const Point2& x, double lens) {
   if (!encroaches(a, b, x)) return false;
   if (lens < 0) return true;
@@ -72,12 +74,18 @@ inline bool encroaches_lens(const Point2& a, const Point2& b, const Point2& x, d
     if (lhs - rhs > margin) return true;
     if (rhs - lhs > margin) return false;
   }
-  using Q = DefaultExactRational;
-  const auto ex = [](double v) { return detail::exact_rational<Q>(v); };
-  const Q qx = ex(x.x), qy = ex(x.y);
-  const Q qux = ex(a.x) - qx, quy = ex(a.y) - qy, qvx = ex(b.x) - qx, qvy = ex(b.y) - qy;
-  const Q qd = qux * qvx + quy * qvy;
-  return qd * qd >= ex(lens) * (qux * qux + quy * quy) * (qvx * qvx + qvy * qvy);
+  // Exactly, in integers as encroaches() (both sides have degree 4 in the coordinates); lens is
+  // m 2^e, its power of two moved to the side where it is a left shift.
+  using Z = DefaultExactInteger;
+  const auto v = detail::exact_values<Z, 6>({a.x, a.y, b.x, b.y, x.x, x.y});
+  const Z zux = v[0] - v[4], zuy = v[1] - v[5], zvx = v[2] - v[4], zvy = v[3] - v[5];
+  const Z zd = zux * zvx + zuy * zvy;
+  Z left = zd * zd, right = (zux * zux + zuy * zuy) * (zvx * zvx + zvy * zvy);
+  const detail::DecomposedDouble l = detail::decompose(lens);
+  right *= Z(l.mantissa);
+  if (l.exponent >= 0) right <<= static_cast<unsigned>(l.exponent);
+  else left <<= static_cast<unsigned>(-l.exponent);
+  return left >= right;
 }
 
 /// Differences from an origin, scaled by 2^-exponent so that the largest component is in
