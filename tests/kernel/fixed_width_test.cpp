@@ -247,4 +247,45 @@ static_assert(noexcept(sc::ExactKernel<>::insphere({}, {}, {}, {}, {})),
 static_assert(!noexcept(sc::ExactKernel<sc::DefaultExactRational>::orient2d({}, {}, {})),
               "rational kernels allocate");
 
+// nearest_double: the integer-only rounding of n 2^k / d against the rational oracle (the
+// nearest of the converted value and its neighbours, by exact rational distances; ties to the
+// lower double), on quotients from subnormal to near DBL_MAX, with halfway cases.
+TEST(ExactInteger, NearestDoubleOfAQuotientMatchesTheRationalOracle) {
+  using Q = sc::DefaultExactRational;
+  using Z = sc::DefaultExactInteger;
+  Rng rng(20261220);
+  const auto oracle = [](const Q& r) {
+    double best = r.convert_to<double>();
+    Q err = abs(r - sc::detail::exact_rational<Q>(best));
+    for (const double c : {std::nextafter(best, -HUGE_VAL), std::nextafter(best, HUGE_VAL)}) {
+      if (!std::isfinite(c)) continue;
+      const Q e = abs(r - sc::detail::exact_rational<Q>(c));
+      if (e < err || (e == err && c < best)) best = c, err = e;
+    }
+    return best;
+  };
+  std::size_t halfway = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Z n = Z(rng() >> (rng() % 64)), d = Z((rng() >> (rng() % 63)) | 1);
+    n <<= static_cast<unsigned>(rng() % 300);
+    d <<= static_cast<unsigned>(rng() % 300);
+    if (i % 5 == 0) {  // exactly halfway between two doubles: (2m + 1) / 2 ulps
+      n = Z((rng() >> 11) | (std::uint64_t{1} << 52)) * 2 + 1;
+      d = 2;
+      ++halfway;
+    }
+    if (rng() % 2) n = -n;
+    if (rng() % 3 == 0) d = -d;
+    const int nbits = n == 0 ? 0 : int(bmp::msb(abs(n))), dbits = int(bmp::msb(abs(d)));
+    // k such that the quotient's exponent lands anywhere from below the subnormals to 2^1020.
+    const int k = int(rng() % 2100) - 1100 - (nbits - dbits);
+    Q r = d < 0 ? Q{Z(-n), Z(-d)} : Q{n, d};  // (cpp_rational wants a positive denominator)
+    r = k >= 0 ? Q(r * Q(Z(1) << k)) : Q(r / Q(Z(1) << -k));
+    const double expected = oracle(r), got = sc::detail::nearest_double(n, d, k);
+    ASSERT_EQ(got, expected) << std::hexfloat << got << " " << expected << " n " << n << " d " << d << " k " << k;
+    ASSERT_EQ(std::signbit(got), expected == 0 ? std::signbit(got) : std::signbit(expected));
+  }
+  EXPECT_GT(halfway, 1000u);
+}
+
 }  // namespace

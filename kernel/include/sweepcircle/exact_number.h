@@ -15,7 +15,9 @@
 // own cpp_int / cpp_rational.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -126,8 +128,10 @@ Number exact_rational(double v) {
 /// The doubles of one predicate call as exact Numbers. For an integer Number every value is
 /// scaled by the same power of two (2^-emin, emin the smallest exponent among them), which
 /// multiplies a homogeneous determinant by a positive factor and so keeps its sign.
+/// With `scale`, an integer Number's exponent emin is stored there (0 when every value is 0):
+/// value i is out[i] 2^emin.
 template <class Number, std::size_t N>
-std::array<Number, N> exact_values(const std::array<double, N>& values) {
+std::array<Number, N> exact_values(const std::array<double, N>& values, int* scale = nullptr) {
   std::array<Number, N> out;
   if constexpr (is_integer_number<Number>()) {
     std::array<DecomposedDouble, N> parts;
@@ -136,6 +140,7 @@ std::array<Number, N> exact_values(const std::array<double, N>& values) {
       parts[i] = decompose(values[i]);
       if (parts[i].mantissa != 0 && parts[i].exponent < emin) emin = parts[i].exponent;
     }
+    if (scale != nullptr) *scale = emin == std::numeric_limits<int>::max() ? 0 : emin;
     for (std::size_t i = 0; i < N; ++i) {
       const auto shift = static_cast<unsigned>(parts[i].mantissa != 0 ? parts[i].exponent - emin : 0);
       if constexpr (is_fixed_integer<Number>::value) {
@@ -149,6 +154,51 @@ std::array<Number, N> exact_values(const std::array<double, N>& values) {
     for (std::size_t i = 0; i < N; ++i) out[i] = exact_rational<Number>(values[i]);
   }
   return out;
+}
+
+/// The double nearest to n 2^k / d (d != 0; ties to the lower double), for a Boost integer
+/// Number, with integer arithmetic only: an estimate from the leading 63 bits of n and d (within
+/// a few ulps), then the candidates around it compared exactly, |n 2^k - c d| for c = m 2^e,
+/// all scaled to one power of two. A zero result has the sign of n / d. The quotient must lie
+/// within the finite doubles (as a point between finite points does).
+template <class Integer>
+double nearest_double(Integer n, Integer d, int k) {
+  if (d < 0) n = -n, d = -d;
+  if (n == 0) return 0.0;
+  const auto leading = [](const Integer& v, int& shift) {  // |v| as a double of its top 63 bits
+    const Integer a = abs(v);
+    shift = static_cast<int>(boost::multiprecision::msb(a)) - 62;
+    const Integer top = shift > 0 ? Integer(a >> static_cast<unsigned>(shift)) : Integer(a << static_cast<unsigned>(-shift));
+    return static_cast<double>(top.template convert_to<std::uint64_t>());
+  };
+  int sn = 0, sd = 0;
+  const double ratio = leading(n, sn) / leading(d, sd);  // before sn, sd are read
+  const double estimate = std::ldexp(n < 0 ? -ratio : ratio, sn - sd + k);
+  constexpr int reach = 4;  // the estimate's error is below 3 ulps (three roundings and a truncation)
+  std::array<double, 2 * reach + 1> c;
+  c[reach] = estimate;
+  for (int i = 1; i <= reach; ++i) {
+    c[reach - i] = std::nextafter(c[reach - i + 1], -HUGE_VAL);
+    c[reach + i] = std::nextafter(c[reach + i - 1], HUGE_VAL);
+  }
+  int lowest = k;
+  std::array<DecomposedDouble, 2 * reach + 1> parts;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    parts[i] = decompose(c[i]);
+    if (parts[i].mantissa != 0 && std::isfinite(c[i])) lowest = std::min(lowest, parts[i].exponent);
+  }
+  const Integer target = n << static_cast<unsigned>(k - lowest);
+  double best = 0;
+  Integer best_error = 0;
+  bool found = false;
+  for (std::size_t i = 0; i < c.size(); ++i) {  // ascending: on a tie the first, the lower, stays
+    if (!std::isfinite(c[i])) continue;
+    Integer term = Integer(parts[i].mantissa) * d;
+    if (parts[i].mantissa != 0) term <<= static_cast<unsigned>(parts[i].exponent - lowest);
+    const Integer error = abs(target - term);
+    if (!found || error < best_error) best = c[i], best_error = error, found = true;
+  }
+  return best == 0 ? (n < 0 ? -0.0 : 0.0) : best;
 }
 
 template <class Number>

@@ -344,15 +344,16 @@ class ConstrainedMesh {
   }
 
   /// Whether c is within `tolerance` of the line u-w and strictly beside the segment u-w (its
-  /// projection between u and w), exactly.
+  /// projection between u and w), exactly: in integers after scaling every value by the
+  /// smallest power of two among them (each comparison is between terms of one degree).
   static bool within_rounding_of(const Point2& c, const Point2& u, const Point2& w, double tolerance) {
-    using Q = DefaultExactRational;
-    const auto ex = [](double v) { return detail::exact_rational<Q>(v); };
-    const Q dx = ex(w.x) - ex(u.x), dy = ex(w.y) - ex(u.y), cx = ex(c.x) - ex(u.x), cy = ex(c.y) - ex(u.y);
-    const Q along = dx * cx + dy * cy, length2 = dx * dx + dy * dy;
+    using Z = DefaultExactInteger;
+    const auto v = detail::exact_values<Z, 7>({u.x, u.y, w.x, w.y, c.x, c.y, tolerance});
+    const Z dx = v[2] - v[0], dy = v[3] - v[1], cx = v[4] - v[0], cy = v[5] - v[1];
+    const Z along = dx * cx + dy * cy, length2 = dx * dx + dy * dy;
     if (along <= 0 || along >= length2) return false;
-    const Q cross = dx * cy - dy * cx, t = ex(tolerance);
-    return cross * cross <= t * t * length2;  // distance^2 = cross^2 / length^2
+    const Z cross = dx * cy - dy * cx;
+    return cross * cross <= v[6] * v[6] * length2;  // distance^2 = cross^2 / length^2
   }
 
   /// Four ulps of the largest coordinate (in magnitude) of u and x: how far rounding may move
@@ -364,30 +365,20 @@ class ConstrainedMesh {
   }
 
   /// The crossing point of the lines a-b and p-q (known to cross properly), exactly, each
-  /// coordinate rounded to the nearest double (ties to the lower).
+  /// coordinate rounded to the nearest double (ties to the lower). In integers (the eight
+  /// coordinates scaled to integers by 2^-e): the point is a + t (b - a), t = oa / (oa - ob),
+  /// so each coordinate is (a (oa - ob) + oa (b - a)) / (oa - ob) 2^e. No rationals: their gcds
+  /// were most of the constrained fuzz target's time without GMP.
   static Point2 rounded_crossing(const Point2& a, const Point2& b, const Point2& p, const Point2& q) {
-    using Q = DefaultExactRational;
-    const auto ex = [](double v) { return detail::exact_rational<Q>(v); };
-    const Q ax = ex(a.x), ay = ex(a.y), bx = ex(b.x), by = ex(b.y), px = ex(p.x), py = ex(p.y);
-    const Q dx = ex(q.x) - px, dy = ex(q.y) - py;
-    const Q oa = dx * (ay - py) - dy * (ax - px), ob = dx * (by - py) - dy * (bx - px);
-    const Q u = oa / (oa - ob);
-    return {nearest(ax + u * (bx - ax)), nearest(ay + u * (by - ay))};
-  }
-
-  static double nearest(const DefaultExactRational& r) {
-    using Q = DefaultExactRational;
-    double best = r.template convert_to<double>();
-    Q err = abs(r - detail::exact_rational<Q>(best));
-    for (const double c : {std::nextafter(best, -HUGE_VAL), std::nextafter(best, HUGE_VAL)}) {
-      if (!std::isfinite(c)) continue;
-      const Q e = abs(r - detail::exact_rational<Q>(c));
-      if (e < err || (e == err && c < best)) {
-        best = c;
-        err = e;
-      }
-    }
-    return best;
+    using Z = DefaultExactInteger;
+    int e = 0;
+    const auto v = detail::exact_values<Z, 8>({a.x, a.y, b.x, b.y, p.x, p.y, q.x, q.y}, &e);
+    const Z &ax = v[0], &ay = v[1], &bx = v[2], &by = v[3], &px = v[4], &py = v[5];
+    const Z dx = v[6] - px, dy = v[7] - py;
+    const Z oa = dx * (ay - py) - dy * (ax - px), ob = dx * (by - py) - dy * (bx - px);
+    const Z d = oa - ob;
+    return {detail::nearest_double(Z(ax * d + oa * (bx - ax)), d, e),
+            detail::nearest_double(Z(ay * d + oa * (by - ay)), d, e)};
   }
 
   /// Inserts a vertex at x, searched for from the triangles of half-edge h; returns its index
