@@ -84,11 +84,7 @@ inline std::uint64_t bits_of(double d) noexcept {
 }
 
 /// d moved by k ulps (towards +inf for k > 0); stays finite or becomes inf, which callers skip.
-inline double nudge(double d, int k) noexcept {
-  const double towards = k > 0 ? HUGE_VAL : -HUGE_VAL;
-  for (int i = 0; i < std::abs(k); ++i) d = std::nextafter(d, towards);
-  return d;
-}
+inline double nudge(double d, int k) noexcept { return detail::ulps_away(d, k); }
 
 /// Per-coordinate ulp offset: mostly zero (byte values near 0 or exhausted input), else -8..7.
 inline int nudge_amount(ByteReader& in) noexcept { return in.s8() / 16; }

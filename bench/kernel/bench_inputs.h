@@ -37,11 +37,9 @@ inline std::mt19937_64& rng() {
   return r;
 }
 
-inline double ulps(double v, int k) {
-  for (; k > 0; --k) v = std::nextafter(v, 2.0 * v + 1.0);
-  for (; k < 0; ++k) v = std::nextafter(v, 2.0 * v - 1.0);
-  return v;
-}
+/// v moved by k ulps (towards +inf for k > 0: the kernel's one definition; this file's own
+/// stepped towards 2v +- 1, the other way for v < -1, until 2026-12-20).
+inline double ulps(double v, int k) { return sc::detail::ulps_away(v, k); }
 
 inline std::vector<sc::Point2> unit_square(std::size_t n) {
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -60,13 +60,8 @@ inline double from_bits(std::uint64_t bits) {
   return v;
 }
 
-/// Moves v by k ulps (k may be negative).
-inline double ulps(double v, int k) {
-  const double toward = k > 0 ? std::numeric_limits<double>::infinity()
-                              : -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < std::abs(k); ++i) v = std::nextafter(v, toward);
-  return v;
-}
+/// Moves v by k ulps (k may be negative): the kernel's one definition.
+inline double ulps(double v, int k) { return sc::detail::ulps_away(v, k); }
 
 // ---- input families, each drawing from a seeded engine -----------------------------------------
 

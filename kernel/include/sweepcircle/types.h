@@ -36,6 +36,15 @@ constexpr bool operator!=(const Point3& a, const Point3& b) noexcept { return !(
 
 namespace detail {
 
+/// v moved by k ulps, towards +inf for k > 0 (towards -inf for k < 0); it stays finite or
+/// becomes an infinity. (The tests', benchmarks' and fuzzers' perturbations, and refinement's
+/// candidate points.)
+inline double ulps_away(double v, int k) noexcept {
+  for (; k > 0; --k) v = std::nextafter(v, HUGE_VAL);
+  for (; k < 0; ++k) v = std::nextafter(v, -HUGE_VAL);
+  return v;
+}
+
 inline bool finite(const Point2& p) noexcept { return std::isfinite(p.x) && std::isfinite(p.y); }
 inline bool finite(const Point3& p) noexcept {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);

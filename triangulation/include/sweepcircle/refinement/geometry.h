@@ -190,13 +190,6 @@ inline Point2 point_along(const Point2& u, const Point2& w, double t, const Poin
   return f.from_frame({s * fb.x, s * fb.y});
 }
 
-/// v moved by k ulps (towards +inf for k > 0).
-inline double ulps_away(double v, int k) {
-  for (; k > 0; --k) v = std::nextafter(v, HUGE_VAL);
-  for (; k < 0; ++k) v = std::nextafter(v, -HUGE_VAL);
-  return v;
-}
-
 /// Length of u-w (no overflow, no underflow: hypot).
 inline double length(const Point2& u, const Point2& w) { return std::hypot(w.x - u.x, w.y - u.y); }
 

@@ -285,7 +285,7 @@ class Refiner {
       for (int i = 0; i <= 2 * r; ++i)
         for (int j = 0; j <= 2 * r; ++j)
           if (r == 1 || std::max(i, j) >= 2 * r - 1)
-            consider({ulps_away(target.x, offset(i)), ulps_away(target.y, offset(j))});
+            consider({detail::ulps_away(target.x, offset(i)), detail::ulps_away(target.y, offset(j))});
     std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& p, const Candidate& q) {
       return p.off_line != q.off_line ? p.off_line < q.off_line : p.distance < q.distance;
     });
