@@ -308,6 +308,25 @@ TEST(Refine, BoundarySplitsNeverGrowTheDomainOverAHoleSeed) {
   EXPECT_REFINED(out);
 }
 
+TEST(Refine, HullSplitsDoNotGrowOverAHoleSeedOutsideTheHull) {
+  // Found by fuzz/refine.cpp: a hole seed two ulps above the hull's top edge does nothing (it
+  // lies outside every triangle), but a split point of that hull edge just outside it (allowed:
+  // the hull stays convex) brought the seed strictly inside a kept triangle.
+  const std::vector<Point2> p = {
+      {0x1.0000000000001p+1, 0x1p+1}, {0x1.0000000000002p+1, 0x1.0000000000001p+1},
+      {0x1.0000000000007p+0, 0x1.0000000000007p+1}, {0x1.0000000000007p+1, 0x1.0000000000007p+1},
+      {0x1.0000000000007p+1, 0x1.8000000000007p+1}, {0x1.0000000000007p+1, 0x1p+1},
+      {0x1.8000000000007p+2, 0x1.0000000000007p+1}, {0x1.8p+2, 0x1.8p+2},
+      {0x1.ffffffffffffbp+0, 0x1.0000000000007p+1}, {0x1p+1, 0x1.0000000000001p+1}, {0x1p+1, 0x1p+1}};
+  ConstrainedOptions domain;
+  domain.holes = {{0x1.aaaaaaaaaaab6p+0, 0x1.0000000000002p+1}};
+  domain.regions = {{{0x1.555555555555fp+0, 0x1.0000000000007p+1}, 1, 0x1.611a7b9611a81p-2}};
+  RefineOptions q = quality(1, 0x1.611a7b9611a81p-2, 200);
+  q.off_centres = false;
+  const Refined out = refine_checked(p, {}, domain, q);
+  EXPECT_REFINED(out);
+}
+
 TEST(Refine, NoBoundsAddNothing) {
   const Pslg g = plate_with_holes();
   const Refined out = refine_checked(g.points, g.segments, exterior_removed(g.holes), quality(0));

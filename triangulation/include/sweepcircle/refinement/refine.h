@@ -71,6 +71,8 @@ class Refiner {
     input_count_ = static_cast<std::uint32_t>(r.vertex_of.size());
     on_segment_.assign(r.vertices.size(), none);
     full_hull_ = domain.domain == DomainRule::convex_hull && domain.holes.empty();
+    holes_by_x_ = domain.holes;
+    std::sort(holes_by_x_.begin(), holes_by_x_.end(), [](const Point2& a, const Point2& b) { return a.x < b.x; });
     const double bound = options.min_angle_degrees / degrees_per_radian;
     if (options.off_centres && bound > 0 && bound < 1.0) {
       const double c = std::cos(bound);
@@ -270,7 +272,8 @@ class Refiner {
         const Point2 &z = mesh_.point(r_.hull[(hull_at + H - 1) % H]), &y = mesh_.point(r_.hull[(hull_at + 2) % H]);
         const Sign side = mesh_.orient(pu, pw, c);
         if (side == Sign::positive) return;
-        if (side == Sign::negative && (mesh_.orient(z, pu, c) != Sign::positive || mesh_.orient(c, pw, y) != Sign::positive))
+        if (side == Sign::negative && (mesh_.orient(z, pu, c) != Sign::positive || mesh_.orient(c, pw, y) != Sign::positive ||
+                                       grows_over_hole_seed(pu, pw, c)))
           return;
       }
       candidates_.push_back({line_side == Sign::zero ? 0.0 : 1.0, std::abs(c.x - target.x) + std::abs(c.y - target.y), c});
@@ -309,6 +312,24 @@ class Refiner {
       r_.hull.insert(r_.hull.begin() + static_cast<std::ptrdiff_t>(hull_at + 1), v);
     queue_fresh();
     return true;
+  }
+  /// Whether a split point c beyond hull edge u -> w would bring a hole seed strictly inside the
+  /// domain: a seed in triangle (u, c, w) or on the old edge's interior. A seed outside every
+  /// triangle does nothing (ConstrainedOptions::holes), and must not start doing something
+  /// after refinement grew the hull over it.
+  bool grows_over_hole_seed(const Point2& u, const Point2& w, const Point2& c) const {
+    const double x0 = std::min({u.x, w.x, c.x}), x1 = std::max({u.x, w.x, c.x});
+    const double y0 = std::min({u.y, w.y, c.y}), y1 = std::max({u.y, w.y, c.y});
+    auto it = std::lower_bound(holes_by_x_.begin(), holes_by_x_.end(), x0,
+                               [](const Point2& h, double x) { return h.x < x; });
+    for (; it != holes_by_x_.end() && it->x <= x1; ++it) {
+      const Point2& h = *it;
+      if (h.y < y0 || h.y > y1) continue;
+      if (mesh_.orient(u, c, h) == Sign::positive && mesh_.orient(c, w, h) == Sign::positive &&
+          mesh_.orient(w, u, h) != Sign::negative)
+        return true;
+    }
+    return false;
   }
   bool fail_split(std::uint32_t e) {
     failed_splits_.insert(edge_key(e));
@@ -409,6 +430,7 @@ class Refiner {
   double off_constant_ = 0;
   std::deque<Entry> encroached_;
   ShortestEdgeFirst<Entry> bad_;
+  std::vector<Point2> holes_by_x_;  // the hole seeds, by x (grows_over_hole_seed)
   std::set<std::uint64_t> failed_splits_;
   std::map<Key, UnfixableReason> reasons_;
   std::vector<std::uint32_t> encroached_scratch_;
