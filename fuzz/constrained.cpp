@@ -32,15 +32,7 @@ using sweepcircle::Point2;
 using sweepcircle::Segment;
 using sweepcircle::fuzz::ByteReader;
 
-const std::uint8_t* g_data = nullptr;
-std::size_t g_size = 0;
-
-[[noreturn]] void fail(const char* what) {
-  std::fprintf(stderr, "constrained fuzz: %s\ninput:", what);
-  for (std::size_t i = 0; i < g_size; ++i) std::fprintf(stderr, " %02x", g_data[i]);
-  std::fprintf(stderr, "\n");
-  std::abort();
-}
+[[noreturn]] void fail(const char* what) { sweepcircle::fuzz::fail_with_input("constrained", what); }
 
 bool cross(const Point2& p0, const Point2& p1, const Point2& q0, const Point2& q1) {
   using sweepcircle::orient2d;
@@ -100,8 +92,7 @@ void check_split(const std::vector<Point2>& p, const std::vector<Segment>& s) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  g_data = data;
-  g_size = size;
+  sweepcircle::fuzz::CurrentInput::set(data, size);
   ByteReader in(data, size);
   const sweepcircle::fuzz::Pslg g = sweepcircle::fuzz::read_pslg(in);
   const std::vector<Point2>& p = g.points;

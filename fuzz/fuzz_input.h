@@ -418,6 +418,23 @@ template <class D>
   std::abort();
 }
 
+/// The bytes of the call being judged, kept for a failure report: the targets that decode
+/// structures (constrained, refine, verify) set them first and print them in hex on failure.
+struct CurrentInput {
+  static inline const std::uint8_t* data = nullptr;
+  static inline std::size_t size = 0;
+  static void set(const std::uint8_t* d, std::size_t n) noexcept { data = d, size = n; }
+};
+
+/// "<target> fuzz: <what>", the detail lines if any, the input in hex; then aborts (the fuzzer
+/// saves the input).
+[[noreturn]] inline void fail_with_input(const char* target, const char* what, const char* detail = "") {
+  std::fprintf(stderr, "%s fuzz: %s\n%sinput:", target, what, detail);
+  for (std::size_t i = 0; i < CurrentInput::size; ++i) std::fprintf(stderr, " %02x", CurrentInput::data[i]);
+  std::fprintf(stderr, "\n");
+  std::abort();
+}
+
 /// The staged overload of a predicate reports which stage decided. It must give the same sign;
 /// and when the filter decided, the plain float determinant (FloatKernel: the same tree, rounded
 /// the same way) must have the exact sign -- the filter's error bound at work.

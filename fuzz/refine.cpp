@@ -42,15 +42,7 @@ constexpr std::size_t steiner_budget = 200;
 // Inputs up to this many points are refined twice (determinism).
 constexpr std::size_t twice_limit = 16;
 
-const std::uint8_t* g_data = nullptr;
-std::size_t g_size = 0;
-
-[[noreturn]] void fail(const char* what) {
-  std::fprintf(stderr, "refine fuzz: %s\ninput:", what);
-  for (std::size_t i = 0; i < g_size; ++i) std::fprintf(stderr, " %02x", g_data[i]);
-  std::fprintf(stderr, "\n");
-  std::abort();
-}
+[[noreturn]] void fail(const char* what) { sweepcircle::fuzz::fail_with_input("refine", what); }
 
 bool same_mesh(const sweepcircle::ConstrainedTriangulation& a, const sweepcircle::ConstrainedTriangulation& b) {
   return a.triangles == b.triangles && a.halfedges == b.halfedges && a.segment_of == b.segment_of &&
@@ -62,8 +54,7 @@ bool same_mesh(const sweepcircle::ConstrainedTriangulation& a, const sweepcircle
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  g_data = data;
-  g_size = size;
+  sweepcircle::fuzz::CurrentInput::set(data, size);
   ByteReader in(data, size);
   const sweepcircle::fuzz::Pslg g = sweepcircle::fuzz::read_pslg(in);
   if (g.points.empty() || !g.finite) return 0;

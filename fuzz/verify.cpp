@@ -41,14 +41,8 @@ constexpr std::uint32_t none = sweepcircle::Triangulation::none;
 // The oracle is quadratic in the triangle count.
 constexpr std::size_t max_points = 40;
 
-const std::uint8_t* g_data = nullptr;
-std::size_t g_size = 0;
-
 [[noreturn]] void fail(const char* what, const std::string& detail) {
-  std::fprintf(stderr, "verify fuzz: %s\n%s\ninput:", what, detail.c_str());
-  for (std::size_t i = 0; i < g_size; ++i) std::fprintf(stderr, " %02x", g_data[i]);
-  std::fprintf(stderr, "\n");
-  std::abort();
+  sweepcircle::fuzz::fail_with_input("verify", what, (detail + "\n").c_str());
 }
 
 bool equal(const Point2& a, const Point2& b) { return a.x == b.x && a.y == b.y; }
@@ -139,8 +133,7 @@ void flip(std::vector<std::uint32_t>& t, const std::vector<std::uint32_t>& h, st
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  g_data = data;
-  g_size = size;
+  sweepcircle::fuzz::CurrentInput::set(data, size);
   ByteReader in(data, size);
   sweepcircle::fuzz::Pslg g = sweepcircle::fuzz::read_pslg(in);
   if (!g.finite) return 0;
