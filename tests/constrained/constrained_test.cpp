@@ -408,6 +408,42 @@ TEST(Constrained, SplitNearlyParallelPiecesNearSubnormalsSettle) {
   EXPECT_LE(r.vertices.size(), p.size() + s.size() * (s.size() - 1) / 2);
 }
 
+// A spur (found by the constrained fuzz target; reduced from 50 points and 202 segments):
+// segment 9 crosses a piece 1-29 of segment 2 within a rounding error of its own start, split
+// vertex 28, which segment 2's chain already passed through (28 -> 20 -> 29, a piece through
+// input vertex 20 shared with segments 7 and 8). Bending 1-29 through 28 made segment 2 run
+// from 28 out to 29 and back, and that piece kept segment 2's mark though 2 no longer ran
+// there: the verifier found it on no path of segment 2 (here with the whole hull; in the
+// fuzzer's input with the exterior eaten). A vertex the bent segment already passes through
+// is no longer taken as the crossing.
+TEST(Constrained, SplitNeverBendsASegmentBackThroughItsOwnPieces) {
+  const std::vector<Point2> p = {
+      {-0x1.acacacacacacap+173, -0x1.acacacacacacap+173}, {0x0.0000010cacacap-1022, 0x1.30bce3c1c33p+86},
+      {-0x1.aed4595b89ed2p-149, -0x1.08134b2958523p-499}, {0x1.302595a78df83p+298, -0x1.e04a1553e62afp+827},
+      {0x1.60844f51ce56p+442, 0x1.718999ffe4d35p+349},    {0x1.8d0ddf504c049p-783, -0x1.9c2f762cf8d54p-280},
+      {0x1.3064b0412b872p+645, 0x0.07e37e43c888bp-1022},  {0x0.00000000001p-1022, -0x1.8f3594008p+48},
+      {-0x1.0000001a56e1fp+1, 0x1.32aa86f85a79cp-1003},   {-0x1.0e049003061p+201, -0x1.00000c9ed9f19p+769},
+      {0x1.43c8800759c3fp-129, -0x1.751cf0000007ep+989},  {-0x1.f657079745f73p-730, -0x1.7a7a7a7a7a7a7p-389},
+      {-0x1.79cc01c9af57cp-933, 0x1.10001432aa86fp-249},  {-0x1.f19cc80e049p+730, -0x1.f412e4b3965c9p+707},
+      {0x1.9898bf454032fp+166, 0x1.62049e3c52bbbp-419},   {0x1p+0, 0x1.1d1133d217dc4p-3},
+      {0x1.f25a79f274397p+110, 0x1.ff0000020c2e8p+404},   {-0x1.1a56e1fc2f8f3p-575, 0x1.e37e43c880075p-1016},
+      {0x1.008p-1019, -0x1p-575},                         {0x1.e37e43c880075p-1016, 0x1p+401},
+      {0x0.1a56e1fc2f8f3p-1022, 0x1.ffp-1020},            {-0x1.13fefc62e05dbp+433, -0x1.93feedb24420ep+822},
+      {0x0.001a56e1fc2f8p-1022, -0x1.93fep+822},          {0x1.43c8800759cp-129, 0x0.000000000007ep-1022},
+      {0x1.fc2f3ee6edb24p+402, 0x0.0000001a53ff8p-1022}};
+  const std::vector<Segment> s = {{21, 23}, {18, 5}, {10, 1}, {22, 8}, {20, 6},
+                                  {11, 4},  {23, 8}, {19, 7}, {17, 16}, {3, 12}};
+  for (const auto rule : {sweepcircle::DomainRule::convex_hull, sweepcircle::DomainRule::remove_exterior}) {
+    ConstrainedOptions o;
+    o.crossings = sweepcircle::CrossingPolicy::split;
+    o.domain = rule;
+    std::string failure;
+    const ConstrainedTriangulation r = checked_cdt(p, s, failure, o);
+    EXPECT_EQ(failure, "") << "domain rule " << static_cast<int>(rule);
+    EXPECT_GT(r.vertices.size(), p.size());
+  }
+}
+
 TEST(Constrained, VerifierCatchesAMissingSegment) {
   const std::vector<Point2> p = {{0, 0}, {1, -0.2}, {2, 0}, {1, 0.2}};
   ConstrainedTriangulation r = sweepcircle::triangulate_constrained(p.data(), p.size(), nullptr, 0);

@@ -307,6 +307,9 @@ class ConstrainedMesh {
     // at c by at most that error. Otherwise each rounding would make a new crossing a rounding
     // error off the lines, and nearly parallel pieces cross again arbitrarily far along them:
     // the crossings crept outwards by factors of ~1.25-1.6 for thousands of splits.
+    // A candidate the bent segment already passes through is not taken: the bend would make it
+    // pass c twice (a loop, or a spur run there and back), and the loop's edges would keep its
+    // mark though it no longer runs there (they may be another segment's pieces).
     std::uint32_t v = none;
     {
       double best = HUGE_VAL;
@@ -314,6 +317,7 @@ class ConstrainedMesh {
         if (c < input_count_) continue;
         const bool on_s = c == a || c == b;
         if (!within_rounding_of(p_[c], on_s ? p_[p] : p_[a], on_s ? p_[q] : p_[b], snap_distance(p_[c], x))) continue;
+        if (passes_through(c, on_s ? t : s)) continue;
         const double d = std::max(std::fabs(p_[c].x - x.x), std::fabs(p_[c].y - x.y));
         if (d < best) {
           best = d;
@@ -323,7 +327,12 @@ class ConstrainedMesh {
     }
     seg_[h] = none;
     if (he_[h] != none) seg_[he_[h]] = none;
-    if (v == none) v = insert_vertex(x, h, s, t);
+    if (v == none) {
+      v = insert_vertex(x, h, s, t);
+      // X rounded onto a vertex one of the two already passes through (elsewhere on its chain).
+      if ((v != p && v != q && passes_through(v, t)) || (v != a && passes_through(v, s)))
+        split_failure(s, t, "their crossing point rounds onto a vertex one of them already passes through");
+    }
     // p-q, no longer constrained, may not be Delaunay: flip it (and what follows) back.
     if (v != p && v != q) {
       const std::uint32_t e = find_edge(p, q);
@@ -341,6 +350,17 @@ class ConstrainedMesh {
     if (v != a) insert(a, v, s, segments);
     --split_depth_;
     return v;
+  }
+
+  /// Whether segment s has a piece at vertex v (an edge at v marked s: s is the smallest
+  /// segment on it, so one of s's pieces).
+  bool passes_through(std::uint32_t v, std::uint32_t s) const {
+    bool found = false;
+    for_each_out(v, [&](std::uint32_t e) {
+      found = seg_[e] == s || seg_[prev(e)] == s;
+      return found;
+    });
+    return found;
   }
 
   /// Whether c is within `tolerance` of the line u-w and strictly beside the segment u-w (its
