@@ -444,6 +444,52 @@ TEST(Constrained, SplitNeverBendsASegmentBackThroughItsOwnPieces) {
   }
 }
 
+// Seed location (hole and region seeds) buckets the seeds in a grid: it must find exactly what
+// testing every triangle against every seed finds (the first triangle containing the seed,
+// closed), for seeds on vertices and edges, outside the hull, lined up in one column (what the
+// x-sorted version paid for), all at one point (a zero extent) and spread over 2^2000 (an
+// overflowing extent).
+TEST(Constrained, SeedLocationMatchesTestingEveryTriangle) {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> u(0, 12);
+  for (int round = 0; round < 40; ++round) {
+    std::vector<Point2> p(60);
+    for (Point2& q : p) q = {double(u(rng)), double(u(rng))};
+    if (round % 4 == 3) p.push_back({-0x1p1000, 0x1p1000}), p.push_back({0x1p1000, -0x1p1000});
+    const ConstrainedTriangulation r = sweepcircle::triangulate_constrained(p.data(), p.size(), nullptr, 0);
+    std::vector<Point2> seeds;
+    switch (round % 4) {
+      case 0:  // on the lattice (vertices, edges) and half-way between, some outside
+        for (int k = 0; k < 50; ++k) seeds.push_back({u(rng) / 2.0 - 0.5, u(rng) / 2.0 - 0.5});
+        break;
+      case 1:  // one column
+        for (int k = 0; k < 50; ++k) seeds.push_back({6.5, k / 4.0 - 0.25});
+        break;
+      case 2:  // one point, repeated
+        seeds.assign(20, Point2{u(rng) + 0.5, u(rng) + 0.25});
+        break;
+      default:  // an extent that overflows a double
+        for (int k = 0; k < 30; ++k) seeds.push_back({u(rng) + 0.5, u(rng) + 0.5});
+        seeds.push_back({-0x1p999, 0x1p999}), seeds.push_back({0x1p999, -0x1p999});
+    }
+    const std::vector<std::uint32_t> found = sweepcircle::constrained_detail::locate_seeds(
+        sweepcircle::AdaptiveKernel{}, r.vertices, r.triangles, seeds);
+    ASSERT_EQ(found.size(), seeds.size());
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      std::uint32_t expected = ConstrainedTriangulation::none;
+      for (std::uint32_t t = 0; t < r.triangle_count() && expected == ConstrainedTriangulation::none; ++t) {
+        const Point2 &a = r.vertices[r.triangles[3 * t]], &b = r.vertices[r.triangles[3 * t + 1]],
+                     &c = r.vertices[r.triangles[3 * t + 2]];
+        if (sweepcircle::orient2d(a, b, seeds[i]) != sweepcircle::Sign::negative &&
+            sweepcircle::orient2d(b, c, seeds[i]) != sweepcircle::Sign::negative &&
+            sweepcircle::orient2d(c, a, seeds[i]) != sweepcircle::Sign::negative)
+          expected = t;
+      }
+      EXPECT_EQ(found[i], expected) << "round " << round << ", seed " << i << " (" << seeds[i].x << ", " << seeds[i].y << ")";
+    }
+  }
+}
+
 TEST(Constrained, VerifierCatchesAMissingSegment) {
   const std::vector<Point2> p = {{0, 0}, {1, -0.2}, {2, 0}, {1, 0.2}};
   ConstrainedTriangulation r = sweepcircle::triangulate_constrained(p.data(), p.size(), nullptr, 0);
