@@ -449,6 +449,27 @@ TEST(Constrained, SplitNeverBendsASegmentBackThroughItsOwnPieces) {
 // closed), for seeds on vertices and edges, outside the hull, lined up in one column (what the
 // x-sorted version paid for), all at one point (a zero extent) and spread over 2^2000 (an
 // overflowing extent).
+// With crossings split, a mark at an input vertex off its segment must lie on that segment's
+// own pieces: here the pieces of segment 1 through vertex 1 relabelled as segment 0 (the mark
+// the spur above left). The verifier used to accept any edge on any segment's path of marks,
+// and segment 1's path runs over them.
+TEST(Constrained, VerifierRejectsAMarkOnAnotherSegmentsPieces) {
+  const std::vector<Point2> p = {{0, 0}, {2, 0}, {4, 0}, {0, 4}, {6, 6}, {8, 8}, {6, 8}, {8, 6}};
+  const std::vector<Segment> s = {{0, 3}, {0, 2}, {4, 5}, {6, 7}};
+  ConstrainedOptions o;
+  o.crossings = sweepcircle::CrossingPolicy::split;
+  std::string failure;
+  ConstrainedTriangulation r = checked_cdt(p, s, failure, o);
+  ASSERT_EQ(failure, "") << failure;
+  ASSERT_EQ(r.vertices.size(), p.size() + 1);  // (7, 7)
+  int relabelled = 0;
+  for (std::uint32_t e = 0; e < r.triangles.size(); ++e)
+    if (r.segment_of[e] == 1) r.segment_of[e] = 0, ++relabelled;
+  ASSERT_GE(relabelled, 2);
+  const auto v = sweepcircle::verify_constrained(r, s.data(), s.size(), o);
+  EXPECT_GE(v.count(sweepcircle::ConstrainedViolationKind::bad_segment_mark), 2u) << v.summary();
+}
+
 TEST(Constrained, SeedLocationMatchesTestingEveryTriangle) {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> u(0, 12);

@@ -346,8 +346,10 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
         std::size_t steps = 0;
         for (std::uint32_t w = b; w != a && steps < N; ++steps) {
           const std::uint32_t e = via[w];
-          on_path[e] = true;
-          if (he[e] != none) on_path[he[e]] = true;
+          if (seg[e] == s) {  // only s's own marks: an edge marked s must lie on s's pieces
+            on_path[e] = true;
+            if (he[e] != none) on_path[he[e]] = true;
+          }
           w = tri[e] == w ? tri[next(e)] : tri[e];
         }
         continue;
@@ -368,8 +370,8 @@ inline ConstrainedVerifyReport verify_constrained(const ConstrainedTriangulation
         u = step;
       }
     }
-    // A marked edge at an input vertex off its segment: on the path found for a segment, or
-    // (the path found has the fewest foreign marks, s's own pieces may take more) on some
+    // A marked edge at an input vertex off its segment s: on the path found for s, or (the
+    // path found has the fewest foreign marks, s's own pieces may take more) on some
     // simple path between s's ends over edges marked s or smaller, the ones s's pieces can lie
     // on. When triangles were eaten, s's chain may be cut where it crossed an eaten region
     // (the cut is at a vertex on the domain's boundary): between any two of s's ends and the
