@@ -6,15 +6,19 @@
 // or eraseOuterTrianglesAndHoles) on the same input, in one process. CPU seconds, median of
 // --reps runs (each rep runs every library once, in turn, on the same input).
 //
-//   sweepcircle_bench_constrained [--input map|contours|plate] [-n POINTS] [-m SEGMENTS]
+//   sweepcircle_bench_constrained [--input map|contours|plate|crossings] [-n POINTS] [-m SEGMENTS]
 //                                 [--seed S] [--reps R] [--no-cgal] [--no-cdt]
 //                                 [--cdt-intersections notallowed|dontcheck] [--even-odd] [--verify]
 //
-// Inputs (all without crossings):
+// Inputs:
 //   map       n uniform points; the segments are m edges of the Delaunay triangulation of a
 //             random subset of them (long segments crossing many triangles)
 //   contours  closed polylines: m/100 circles of 100 vertices on a grid, the rest uniform points
 //   plate     contours inside a square outline; exterior and the circles' insides eaten
+//   crossings n uniform points, m segments between random pairs of them: about a quarter of
+//             the pairs cross. Ours splits them (CrossingPolicy::split), CGAL's Exact_predicates_tag
+//             inserts its (inexactly constructed) intersection points; CDT is not run. The
+//             vertex counts differ (ours adds one vertex per crossing, CGAL's may merge)
 //
 // Eating (plate): ours removes the exterior and floods from a hole seed at each circle's centre;
 // CDT's eraseOuterTrianglesAndHoles removes the exterior and every region at even nesting depth
@@ -236,6 +240,19 @@ Input make_contours(std::size_t n, std::size_t m, bool plate, std::mt19937_64& r
   return in;
 }
 
+Input make_crossings(std::size_t n, std::size_t m, std::mt19937_64& rng) {
+  Input in;
+  std::uniform_real_distribution<double> u(0, 1);
+  in.points.resize(std::max<std::size_t>(n, 2));
+  for (Point2& p : in.points) p = {u(rng), u(rng)};
+  std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(in.points.size() - 1));
+  while (in.segments.size() < m) {
+    const std::uint32_t a = pick(rng), b = pick(rng);
+    if (a != b) in.segments.push_back({a, b});
+  }
+  return in;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -270,11 +287,13 @@ int main(int argc, char** argv) {
   Input in;
   if (input == "map") in = make_map(n, m, rng);
   else if (input == "contours" || input == "plate") in = make_contours(n, m, input == "plate", rng);
+  else if (input == "crossings") in = make_crossings(n, m, rng), cdt = false;
   else { std::fprintf(stderr, "unknown input %s\n", input.c_str()); return 2; }
   const std::size_t np = in.points.size();
   std::printf("input %s: %zu points, %zu segments\n", input.c_str(), np, in.segments.size());
 
   sweepcircle::ConstrainedOptions options;
+  if (input == "crossings") options.crossings = sweepcircle::CrossingPolicy::split;
   if (in.eat && even_odd) {
     options.domain = sweepcircle::DomainRule::even_odd;
   } else if (in.eat) {
@@ -326,9 +345,10 @@ int main(int argc, char** argv) {
       std::printf(" sweepcircle %.3f s (triangulate alone %.3f s)", t_ours.back(), t_plain.back());
       if (rep == 0) {
         b_ours = during;
-        appendf(detail, "sweepcircle: %zu triangles (triangulate alone %zu), peak %.1f MiB (%.1f before: the "
-                    "input), %.0f bytes/point above the input; %.0f bytes/point during the call\n",
-                    r.triangle_count(), plain, mem1, mem0, (mem1 - mem0) * 1048576.0 / double(np), during);
+        appendf(detail, "sweepcircle: %zu triangles, %zu vertices (triangulate alone %zu triangles), peak %.1f MiB "
+                    "(%.1f before: the input), %.0f bytes/point above the input; %.0f bytes/point during the call\n",
+                    r.triangle_count(), r.vertices.size(), plain, mem1, mem0, (mem1 - mem0) * 1048576.0 / double(np),
+                    during);
         if (verify) {
           const auto v = sweepcircle::verify_constrained(r, in.segments.data(), in.segments.size(), options);
           detail += "verify_constrained: " + v.summary();
@@ -417,7 +437,8 @@ int main(int argc, char** argv) {
       cgal_faces = static_cast<std::size_t>(dt.number_of_faces());
       if (rep == 0) {
         b_cgal = peak_bytes_per_point(base, np);
-        appendf(detail, "CGAL: %zu faces, %.0f bytes/point during the call\n", cgal_faces, b_cgal);
+        appendf(detail, "CGAL: %zu faces, %zu vertices, %.0f bytes/point during the call\n", cgal_faces,
+                static_cast<std::size_t>(dt.number_of_vertices()), b_cgal);
       }
       std::printf(", CGAL %.3f s", t_cgal.back());
     }

@@ -156,49 +156,40 @@ std::array<Number, N> exact_values(const std::array<double, N>& values, int* sca
   return out;
 }
 
-/// The double nearest to n 2^k / d (d != 0; ties to the lower double), for a Boost integer
-/// Number, with integer arithmetic only: an estimate from the leading 63 bits of n and d (within
-/// a few ulps), then the candidates around it compared exactly, |n 2^k - c d| for c = m 2^e,
-/// all scaled to one power of two. A zero result has the sign of n / d. The quotient must lie
-/// within the finite doubles (as a point between finite points does).
+/// The nearest double to n 2^k / d (d != 0; ties to the lower double), for an integer type with
+/// Boost.Multiprecision's interface (cpp_int, mpz_int), with integer arithmetic only: one
+/// division gives the quotient in units of the result's ulp and the remainder, which decides the
+/// rounding. A zero result has the sign of n / d. The quotient must lie within the finite doubles
+/// (as a point between finite points does).
 template <class Integer>
 double nearest_double(Integer n, Integer d, int k) {
   if (d < 0) n = -n, d = -d;
   if (n == 0) return 0.0;
-  const auto leading = [](const Integer& v, int& shift) {  // |v| as a double of its top 63 bits
-    const Integer a = abs(v);
-    shift = static_cast<int>(boost::multiprecision::msb(a)) - 62;
-    const Integer top = shift > 0 ? Integer(a >> static_cast<unsigned>(shift)) : Integer(a << static_cast<unsigned>(-shift));
-    return static_cast<double>(top.template convert_to<std::uint64_t>());
-  };
-  int sn = 0, sd = 0;
-  const double ratio = leading(n, sn) / leading(d, sd);  // before sn, sd are read
-  const double estimate = std::ldexp(n < 0 ? -ratio : ratio, sn - sd + k);
-  constexpr int reach = 4;  // the estimate's error is below 3 ulps (three roundings and a truncation)
-  std::array<double, 2 * reach + 1> c;
-  c[reach] = estimate;
-  for (int i = 1; i <= reach; ++i) {
-    c[reach - i] = std::nextafter(c[reach - i + 1], -HUGE_VAL);
-    c[reach + i] = std::nextafter(c[reach + i - 1], HUGE_VAL);
+  const bool negative = n < 0;
+  if (negative) n = -n;
+  // V = n 2^k / d lies in [2^e, 2^(e + 2)) for e = msb(n) - msb(d) + k - 1: the ulp of the
+  // result is 2^u0 when floor(log2 V) = e (2^-1074 among the subnormals), twice that otherwise.
+  const int e = static_cast<int>(boost::multiprecision::msb(n)) - static_cast<int>(boost::multiprecision::msb(d)) + k - 1;
+  const int u0 = std::max(e - 52, -1074);
+  const int shift = k - u0;
+  if (shift >= 0) n <<= static_cast<unsigned>(shift);
+  else d <<= static_cast<unsigned>(-shift);
+  Integer q, r;  // V / 2^u0 = q + r / d, q < 2^54 (below 2^53 among the subnormals)
+  boost::multiprecision::divide_qr(n, d, q, r);
+  std::uint64_t units = q.template convert_to<std::uint64_t>();
+  int u = u0;
+  int rest;  // what is left beyond `units`, against half an ulp: -1 less, 0 exactly, 1 more
+  if (units >> 53 != 0) {  // floor(log2 V) = e + 1: drop a bit, the ulp doubles
+    rest = (units & 1) == 0 ? -1 : (r == 0 ? 0 : 1);
+    units >>= 1;
+    ++u;
+  } else {
+    const Integer twice = r << 1u;
+    rest = twice < d ? -1 : (twice == d ? 0 : 1);
   }
-  int lowest = k;
-  std::array<DecomposedDouble, 2 * reach + 1> parts;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    parts[i] = decompose(c[i]);
-    if (parts[i].mantissa != 0 && std::isfinite(c[i])) lowest = std::min(lowest, parts[i].exponent);
-  }
-  const Integer target = n << static_cast<unsigned>(k - lowest);
-  double best = 0;
-  Integer best_error = 0;
-  bool found = false;
-  for (std::size_t i = 0; i < c.size(); ++i) {  // ascending: on a tie the first, the lower, stays
-    if (!std::isfinite(c[i])) continue;
-    Integer term = Integer(parts[i].mantissa) * d;
-    if (parts[i].mantissa != 0) term <<= static_cast<unsigned>(parts[i].exponent - lowest);
-    const Integer error = abs(target - term);
-    if (!found || error < best_error) best = c[i], best_error = error, found = true;
-  }
-  return best == 0 ? (n < 0 ? -0.0 : 0.0) : best;
+  if (rest > 0 || (rest == 0 && negative)) ++units;  // a tie goes to the lower double
+  const double magnitude = std::ldexp(static_cast<double>(units), u);  // exact: units <= 2^53
+  return negative ? -magnitude : magnitude;
 }
 
 template <class Number>

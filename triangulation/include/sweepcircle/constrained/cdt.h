@@ -367,6 +367,7 @@ class ConstrainedMesh {
   /// projection between u and w), exactly: in integers after scaling every value by the
   /// smallest power of two among them (each comparison is between terms of one degree).
   static bool within_rounding_of(const Point2& c, const Point2& u, const Point2& w, double tolerance) {
+    if (clearly_farther_than(c, u, w, tolerance)) return false;  // most candidates: no integers
     using Z = DefaultExactInteger;
     const auto v = detail::exact_values<Z, 7>({u.x, u.y, w.x, w.y, c.x, c.y, tolerance});
     const Z dx = v[2] - v[0], dy = v[3] - v[1], cx = v[4] - v[0], cy = v[5] - v[1];
@@ -374,6 +375,24 @@ class ConstrainedMesh {
     if (along <= 0 || along >= length2) return false;
     const Z cross = dx * cy - dy * cx;
     return cross * cross <= v[6] * v[6] * length2;  // distance^2 = cross^2 / length^2
+  }
+
+  /// A filter for within_rounding_of: true only when c is certainly farther than `tolerance`
+  /// from the line u-w. In doubles, each result bounded by its rounding error (every operation
+  /// within 2^-53 relatively while nothing underflows: smaller or non-finite values fall back).
+  static bool clearly_farther_than(const Point2& c, const Point2& u, const Point2& w, double tolerance) {
+    constexpr double eps = 0x1p-53, tiny = 0x1p-960;  // tiny: far above the subnormals
+    const double dx = w.x - u.x, dy = w.y - u.y, cx = c.x - u.x, cy = c.y - u.y;  // each within eps
+    const double p1 = dx * cy, p2 = dy * cx, sx = dx * dx, sy = dy * dy;
+    const auto safe = [&](double product, double f, double g) {  // no underflow, no overflow
+      return product == 0 ? f == 0 || g == 0 : std::isfinite(product) && std::fabs(product) >= tiny;
+    };
+    if (!safe(p1, dx, cy) || !safe(p2, dy, cx) || !safe(sx, dx, dx) || !safe(sy, dy, dy)) return false;
+    // |fl(cross) - cross| <= about 4 eps (|p1| + |p2|); |fl(length) - length| <= about 3 eps length.
+    const double cross = std::fabs(p1 - p2), error = 8 * eps * (std::fabs(p1) + std::fabs(p2));
+    const double reach = tolerance * std::sqrt(sx + sy) * (1 + 64 * eps);
+    if (!std::isfinite(reach) || !(reach >= tiny) || !std::isfinite(cross)) return false;
+    return cross - error > reach;
   }
 
   /// Four ulps of the largest coordinate (in magnitude) of u and x: how far rounding may move
