@@ -142,7 +142,7 @@ double extreme_coordinate(Rng& rng) {
   switch (rng() % 6) {
     case 0: return from_bits(rng() & 0x800fffffffffffffULL);                       // subnormal
     case 1: return from_bits((rng() & 0x800fffffffffffffULL) | (0x7feULL << 52));  // near max
-    case 2: return ulps(((rng() & 1) ? 1 : -1) * DBL_MAX, -static_cast<int>(rng() % 3));
+    case 2: return ((rng() & 1) ? 1 : -1) * ulps(DBL_MAX, -static_cast<int>(rng() % 3));  // (finite)
     case 3: return ((rng() & 1) ? 1 : -1) * DBL_TRUE_MIN * static_cast<double>(rng() % 5);
     case 4: return std::ldexp(1.0 + static_cast<double>(rng() % 8), static_cast<int>(rng() % 2000) - 1000);
     default: return raw_double(rng);
