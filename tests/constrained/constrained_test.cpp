@@ -444,11 +444,10 @@ TEST(Constrained, SplitNeverBendsASegmentBackThroughItsOwnPieces) {
   }
 }
 
-// Seed location (hole and region seeds) buckets the seeds in a grid: it must find exactly what
-// testing every triangle against every seed finds (the first triangle containing the seed,
-// closed), for seeds on vertices and edges, outside the hull, lined up in one column (what the
-// x-sorted version paid for), all at one point (a zero extent) and spread over 2^2000 (an
-// overflowing extent).
+// Seed location (hole and region seeds) must find exactly what testing every triangle against
+// every seed finds (the first triangle containing the seed, closed), for seeds on vertices and
+// edges, outside the hull, lined up in one column, all at one point (a zero extent) and spread
+// over 2^2000 (an overflowing extent).
 // With crossings split, a mark at an input vertex off its segment must lie on that segment's
 // own pieces: here the pieces of segment 1 through vertex 1 relabelled as segment 0 (the mark
 // the spur above left). The verifier used to accept any edge on any segment's path of marks,

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -15,65 +14,29 @@ namespace constrained_detail {
 
 /// For each seed, a triangle containing it (closed: a seed on an edge gets one of its two
 /// triangles, the one with the smaller index), or none when it is outside every triangle.
-/// Exact: orient2d only. The seeds are bucketed in a uniform grid over their bounding box,
-/// about one seed per cell, and each triangle tests the seeds of the cells its bounding box
-/// overlaps: about O(T + seeds) when the seeds are spread out. (Sorting them by x alone cost a
-/// triangle every seed of a column its x-range spans: a plate whose holes line up.)
+/// Exact: orient2d only. Seeds sorted by x, each triangle tests the seeds within its x-range.
 template <class Kernel>
 std::vector<std::uint32_t> locate_seeds(const Kernel& kernel, const std::vector<Point2>& p,
                                         const std::vector<std::uint32_t>& tri,
                                         const std::vector<Point2>& seeds) {
   std::vector<std::uint32_t> found(seeds.size(), none);
   if (seeds.empty()) return found;
-  double x0 = seeds[0].x, x1 = x0, y0 = seeds[0].y, y1 = y0;
-  for (const Point2& q : seeds) {
-    x0 = std::min(x0, q.x), x1 = std::max(x1, q.x);
-    y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
-  }
-  const std::size_t G = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(seeds.size()))));
-  // Cell of a coordinate: floor((v - lo) * G / (hi - lo)) clamped to [0, G). Monotone in v (each
-  // rounded operation is), so a seed inside a bounding box lies in a cell the box's cells span.
-  // A zero or overflowing extent puts everything in cell 0.
-  const auto scale = [&](double lo, double hi) {
-    const double extent = hi - lo;
-    return extent > 0 && std::isfinite(extent) ? static_cast<double>(G) / extent : 0.0;
-  };
-  const double sx = scale(x0, x1), sy = scale(y0, y1);
-  const auto cell = [&](double v, double lo, double s) -> std::size_t {
-    const double f = (v - lo) * s;
-    if (!(f > 0)) return 0;  // below lo, or s == 0 (f may be NaN when v - lo overflows)
-    return f >= static_cast<double>(G) ? G - 1 : static_cast<std::size_t>(f);
-  };
-  // Seeds by cell (counting sort; in index order within a cell).
-  std::vector<std::uint32_t> start(G * G + 1, 0), by_cell(seeds.size());
-  std::vector<std::size_t> cell_of(seeds.size());
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
-    cell_of[i] = cell(seeds[i].y, y0, sy) * G + cell(seeds[i].x, x0, sx);
-    ++start[cell_of[i] + 1];
-  }
-  for (std::size_t c = 0; c < G * G; ++c) start[c + 1] += start[c];
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t i = 0; i < seeds.size(); ++i) by_cell[fill[cell_of[i]]++] = i;
-  }
+  std::vector<std::uint32_t> order(seeds.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return seeds[a].x < seeds[b].x; });
   const std::size_t T = tri.size() / 3;
   for (std::uint32_t t = 0; t < T; ++t) {
     const Point2 &a = p[tri[3 * t]], &b = p[tri[3 * t + 1]], &c = p[tri[3 * t + 2]];
-    const double lo_x = std::min({a.x, b.x, c.x}), hi_x = std::max({a.x, b.x, c.x});
-    const double lo_y = std::min({a.y, b.y, c.y}), hi_y = std::max({a.y, b.y, c.y});
-    if (hi_x < x0 || lo_x > x1 || hi_y < y0 || lo_y > y1) continue;
-    const std::size_t cx0 = cell(lo_x, x0, sx), cx1 = cell(hi_x, x0, sx);
-    const std::size_t cy0 = cell(lo_y, y0, sy), cy1 = cell(hi_y, y0, sy);
-    for (std::size_t cy = cy0; cy <= cy1; ++cy)
-      for (std::size_t cx = cx0; cx <= cx1; ++cx)
-        for (std::uint32_t k = start[cy * G + cx]; k < start[cy * G + cx + 1]; ++k) {
-          const std::uint32_t i = by_cell[k];
-          const Point2& q = seeds[i];
-          if (found[i] != none || q.x < lo_x || q.x > hi_x || q.y < lo_y || q.y > hi_y) continue;
-          if (kernel.orient2d(a, b, q) != Sign::negative && kernel.orient2d(b, c, q) != Sign::negative &&
-              kernel.orient2d(c, a, q) != Sign::negative)
-            found[i] = t;
-        }
+    const double lo = std::min({a.x, b.x, c.x}), hi = std::max({a.x, b.x, c.x});
+    auto it = std::lower_bound(order.begin(), order.end(), lo,
+                               [&](std::uint32_t i, double x) { return seeds[i].x < x; });
+    for (; it != order.end() && seeds[*it].x <= hi; ++it) {
+      const Point2& q = seeds[*it];
+      if (found[*it] != none) continue;
+      if (kernel.orient2d(a, b, q) != Sign::negative && kernel.orient2d(b, c, q) != Sign::negative &&
+          kernel.orient2d(c, a, q) != Sign::negative)
+        found[*it] = t;
+    }
   }
   return found;
 }
