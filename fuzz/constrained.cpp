@@ -10,7 +10,8 @@
 //   - the segments reversed in order and direction give a different triangle set (canonical);
 //   - when segments cross, CrossingPolicy::split gives a result verify_constrained rejects
 //     (the whole convex hull, and the exterior eaten), or throws anything but a SegmentError
-//     naming two segments (a split it cannot do).
+//     naming its segments (a split it cannot do: two crossing segments, or one whose pieces
+//     would pass a vertex twice).
 //
 // Input: a planar straight-line graph as pslg_input.h decodes it (up to 255 points and segments;
 // a lattice, raw IEEE bits, or a lattice nudged by a few ulps).
@@ -58,7 +59,7 @@ std::vector<std::array<double, 6>> triangle_set(const sweepcircle::ConstrainedTr
 
 /// Crossing segments under CrossingPolicy::split: a result verify_constrained accepts (the
 /// pieces through the rounded crossing points cover every segment), or a SegmentError naming
-/// two segments that cross when the split cannot be done (documented cases), nothing else.
+/// the segments involved when the split cannot be done (documented cases), nothing else.
 void check_split(const std::vector<Point2>& p, const std::vector<Segment>& s) {
   sweepcircle::ConstrainedOptions o;
   o.crossings = sweepcircle::CrossingPolicy::split;
@@ -66,8 +67,9 @@ void check_split(const std::vector<Point2>& p, const std::vector<Segment>& s) {
   try {
     r = sweepcircle::triangulate_constrained(p.data(), p.size(), s.data(), s.size(), o);
   } catch (const sweepcircle::SegmentError& e) {
-    if (e.first() >= s.size() || e.second() >= s.size() || e.problem().empty())
-      fail("split: a SegmentError that does not name two segments");
+    const bool second_ok = e.second() < s.size() || e.second() == sweepcircle::SegmentError::none;
+    if (e.first() >= s.size() || !second_ok || e.problem().empty())
+      fail("split: a SegmentError that does not name its segments");
     return;
   } catch (const std::exception& e) {
     fail(e.what());

@@ -444,10 +444,41 @@ TEST(Constrained, SplitNeverBendsASegmentBackThroughItsOwnPieces) {
   }
 }
 
-// Seed location (hole and region seeds) must find exactly what testing every triangle against
-// every seed finds (the first triangle containing the seed, closed), for seeds on vertices and
-// edges, outside the hull, lined up in one column, all at one point (a zero extent) and spread
-// over 2^2000 (an overflowing extent).
+// The spur made another way (the constrained campaign's second find, reduced from 50 points
+// and 202 segments to 15 and 7; the original is in fuzz/crashers/constrained/): a segment's
+// piece legally runs through an input vertex; a later split of the same segment puts a new
+// vertex beside it, and the straight piece from there runs back along the segment's own
+// earlier pieces, through the vertex a second time. Those edges kept its mark though it no
+// longer ran there, and verify_constrained rejected the result. Such a piece is now refused
+// with a SegmentError naming the segment (cutting the loop out is left for later).
+TEST(Constrained, SplitRefusesAPieceRunningBackAlongItsOwnSegment) {
+  const std::vector<Point2> p = {
+      {-0x1.acacacacacacap+173, -0x1.acacacacacacap+173}, {0x0.0000010cacacap-1022, 0x1.a33c84008p-4},
+      {0x1.56e1fc2f8f359p-997, 0x0p+0},                   {0x1.fc2f8f3594008p+738, 0x0.0003ff00001a5p-1022},
+      {0x0p+0, 0x1.43ffp+989},                            {-0x1.ef8f3594008p+39, 0x0.000001f0001a5p-1022},
+      {0x1.0fff78b7bfdc7p+339, -0x1.6b2d745cdecfap+941},  {0x1.00112d434e154p-481, 0x1.35f5f30314eaap+903},
+      {0x1.079745f737361p+600, 0x1.f456f6620695fp+692},   {-0x1.f412e4b3965c9p+707, 0x1.9898bf454032fp+166},
+      {0x1.62049e3c52bbbp-419, -0x1.62c09d23b2adcp+443},  {0x1.1d1133d217dc4p-3, 0x1.f25a79f274397p+110},
+      {0x1.e37e43c880075p-1016, 0x1.008p-1019},           {0x0.000000001a56ep-1022, 0x1.2f8f3593fep-515},
+      {0x0.040080000006ep-1022, 0x1.cp+858}};
+  const std::vector<Segment> s = {{5, 1}, {12, 4}, {1, 6}, {13, 7}, {0, 8}, {10, 11}, {3, 9}};
+  for (const auto rule : {sweepcircle::DomainRule::convex_hull, sweepcircle::DomainRule::remove_exterior}) {
+    ConstrainedOptions o;
+    o.crossings = sweepcircle::CrossingPolicy::split;
+    o.domain = rule;
+    try {
+      const ConstrainedTriangulation r = sweepcircle::triangulate_constrained(p.data(), p.size(), s.data(), s.size(), o);
+      const auto v = sweepcircle::verify_constrained(r, s.data(), s.size(), o);
+      ADD_FAILURE() << "domain rule " << static_cast<int>(rule) << ": no SegmentError; the verifier says\n"
+                    << v.summary();
+    } catch (const sweepcircle::SegmentError& e) {
+      EXPECT_LT(e.first(), s.size()) << e.what();
+      EXPECT_EQ(e.second(), sweepcircle::SegmentError::none) << e.what();
+      EXPECT_NE(e.problem().find("pass one vertex twice"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // With crossings split, a mark at an input vertex off its segment must lie on that segment's
 // own pieces: here the pieces of segment 1 through vertex 1 relabelled as segment 0 (the mark
 // the spur above left). The verifier used to accept any edge on any segment's path of marks,
@@ -469,6 +500,10 @@ TEST(Constrained, VerifierRejectsAMarkOnAnotherSegmentsPieces) {
   EXPECT_GE(v.count(sweepcircle::ConstrainedViolationKind::bad_segment_mark), 2u) << v.summary();
 }
 
+// Seed location (hole and region seeds) must find exactly what testing every triangle against
+// every seed finds (the first triangle containing the seed, closed), for seeds on vertices and
+// edges, outside the hull, lined up in one column, all at one point (a zero extent) and spread
+// over 2^2000 (an overflowing extent).
 TEST(Constrained, SeedLocationMatchesTestingEveryTriangle) {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> u(0, 12);

@@ -56,6 +56,10 @@ enum class CrossingPolicy {
   /// a segment) and stays a bend of the path when a later split moves the piece's far end. A
   /// segment is then a path of constrained edges between its ends, near its line (within the
   /// roundings that made its bends) but not on it. Not canonical (depends on segment order).
+  /// When the roundings cannot be made consistent (a crossing rounds to an input point off both
+  /// segments, or onto a vertex one of them already passes; a piece would pass a vertex its
+  /// segment already passes; splits do not settle), a SegmentError names the segments involved
+  /// (second() is none when one is) and problem() says which.
   split,
 };
 

@@ -79,12 +79,15 @@ class ConstrainedMesh {
         return false;
       });
       if (along != none) {
+        if (far != b && seg_[along] != s && passes_through(far, s)) runs_back(s, far);
         mark(along, s);
         a = far;
         continue;
       }
       if (wedge == none) throw std::logic_error("triangulate_constrained: no triangle around a vertex faces the segment");
-      a = cut(a, b, wedge, s, segments);
+      const std::uint32_t v = cut(a, b, wedge, s, segments);
+      if (v != b && pieces_at(v, s) > 1) runs_back(s, v);
+      a = v;
     }
   }
 
@@ -350,6 +353,32 @@ class ConstrainedMesh {
     if (v != a) insert(a, v, s, segments);
     --split_depth_;
     return v;
+  }
+
+  /// Under CrossingPolicy::split a piece of s (between rounded crossing points, bent by up to a
+  /// rounding error) reached vertex v, which s already passes through elsewhere on its chain:
+  /// s would pass v twice (a spur run there and back, or a loop), and the edges between the two
+  /// visits would keep its mark though it no longer runs there. A SegmentError naming s (and v
+  /// when it is an input point); cutting the loop out is left for later (an edge keeps one mark,
+  /// the smallest segment on it, so the loop's edges cannot tell which of them s alone owns).
+  [[noreturn]] void runs_back(std::uint32_t s, std::uint32_t v) const {
+    const char* problem = "its pieces between rounded crossing points would pass one vertex twice";
+    const std::size_t point = v < input_count_ ? v : SegmentError::none;
+    std::string what = "triangulate_constrained: segment " + std::to_string(s) + ": " + problem;
+    if (point != SegmentError::none) what += " (point " + std::to_string(point) + ")";
+    throw SegmentError(what, s, SegmentError::none, problem, point);
+  }
+
+  /// How many edges at v carry segment s's mark (at most one unless s passes v twice; edges that
+  /// a smaller segment shares carry that one's mark and are not counted).
+  int pieces_at(std::uint32_t v, std::uint32_t s) const {
+    int count = 0;
+    for_each_out(v, [&](std::uint32_t e) {
+      count += seg_[e] == s;
+      if (he_[prev(e)] == none) count += seg_[prev(e)] == s;  // the hull edge ending at v
+      return false;
+    });
+    return count;
   }
 
   /// Whether segment s has a piece at vertex v (an edge at v marked s: s is the smallest
