@@ -502,8 +502,9 @@ TEST(Constrained, VerifierRejectsAMarkOnAnotherSegmentsPieces) {
 
 // Seed location (hole and region seeds) must find exactly what testing every triangle against
 // every seed finds (the first triangle containing the seed, closed), for seeds on vertices and
-// edges, outside the hull, lined up in one column, all at one point (a zero extent) and spread
-// over 2^2000 (an overflowing extent).
+// edges, outside the hull, lined up in one column, all at one point (a zero extent), spread
+// over 2^2000 (an overflowing extent) and not finite (none); on Delaunay and on constrained
+// (split) meshes; by the walks alone and with their budget cut short.
 TEST(Constrained, SeedLocationMatchesTestingEveryTriangle) {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> u(0, 12);
@@ -511,7 +512,17 @@ TEST(Constrained, SeedLocationMatchesTestingEveryTriangle) {
     std::vector<Point2> p(60);
     for (Point2& q : p) q = {double(u(rng)), double(u(rng))};
     if (round % 4 == 3) p.push_back({-0x1p1000, 0x1p1000}), p.push_back({0x1p1000, -0x1p1000});
-    const ConstrainedTriangulation r = sweepcircle::triangulate_constrained(p.data(), p.size(), nullptr, 0);
+    ConstrainedTriangulation r = sweepcircle::triangulate_constrained(p.data(), p.size(), nullptr, 0);
+    if (round % 2 == 1) {  // constrained: some random segments, crossings split
+      std::vector<Segment> s;
+      for (std::uint32_t k = 0; k < 8; ++k) s.push_back({k * 7 % 60, (k * 13 + 5) % 60});
+      ConstrainedOptions o;
+      o.crossings = sweepcircle::CrossingPolicy::split;
+      try {
+        r = sweepcircle::triangulate_constrained(p.data(), p.size(), s.data(), s.size(), o);
+      } catch (const sweepcircle::SegmentError&) {
+      }
+    }
     std::vector<Point2> seeds;
     switch (round % 4) {
       case 0:  // on the lattice (vertices, edges) and half-way between, some outside
@@ -527,12 +538,19 @@ TEST(Constrained, SeedLocationMatchesTestingEveryTriangle) {
         for (int k = 0; k < 30; ++k) seeds.push_back({u(rng) + 0.5, u(rng) + 0.5});
         seeds.push_back({-0x1p999, 0x1p999}), seeds.push_back({0x1p999, -0x1p999});
     }
+    const double inf = std::numeric_limits<double>::infinity();
+    if (round % 3 == 0) seeds.push_back({std::nan(""), 1}), seeds.push_back({2, inf}), seeds.push_back({-inf, inf});
+    // The walks alone, and with their budget spent after a few steps (the rest by the scan).
     const std::vector<std::uint32_t> found = sweepcircle::constrained_detail::locate_seeds(
-        sweepcircle::AdaptiveKernel{}, r.vertices, r.triangles, seeds);
+        sweepcircle::AdaptiveKernel{}, r.vertices, r.triangles, r.halfedges, seeds);
+    const std::vector<std::uint32_t> cut_short = sweepcircle::constrained_detail::locate_seeds(
+        sweepcircle::AdaptiveKernel{}, r.vertices, r.triangles, r.halfedges, seeds, 7 * (round % 5));
     ASSERT_EQ(found.size(), seeds.size());
+    EXPECT_EQ(cut_short, found) << "round " << round;
     for (std::size_t i = 0; i < seeds.size(); ++i) {
       std::uint32_t expected = ConstrainedTriangulation::none;
-      for (std::uint32_t t = 0; t < r.triangle_count() && expected == ConstrainedTriangulation::none; ++t) {
+      const bool finite = std::isfinite(seeds[i].x) && std::isfinite(seeds[i].y);
+      for (std::uint32_t t = 0; finite && t < r.triangle_count() && expected == ConstrainedTriangulation::none; ++t) {
         const Point2 &a = r.vertices[r.triangles[3 * t]], &b = r.vertices[r.triangles[3 * t + 1]],
                      &c = r.vertices[r.triangles[3 * t + 2]];
         if (sweepcircle::orient2d(a, b, seeds[i]) != sweepcircle::Sign::negative &&

@@ -4,25 +4,28 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <vector>
 
+#include "../detail/insertion_order.h"
+
 namespace sweepcircle {
 namespace constrained_detail {
 
-/// For each seed, a triangle containing it (closed: a seed on an edge gets one of its two
-/// triangles, the one with the smaller index), or none when it is outside every triangle.
-/// Exact: orient2d only. Seeds sorted by x, each triangle tests the seeds within its x-range.
+/// For each seed, the first triangle containing it (closed: a seed on an edge or at a vertex
+/// gets the containing triangle with the smallest index), or none when it is outside every
+/// triangle or not finite. Exact: orient2d only. Seeds sorted by x, each triangle tests the
+/// seeds within its x-range: O(T log k) and more where many seeds share an x-range.
 template <class Kernel>
-std::vector<std::uint32_t> locate_seeds(const Kernel& kernel, const std::vector<Point2>& p,
-                                        const std::vector<std::uint32_t>& tri,
-                                        const std::vector<Point2>& seeds) {
-  std::vector<std::uint32_t> found(seeds.size(), none);
-  if (seeds.empty()) return found;
-  std::vector<std::uint32_t> order(seeds.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+void scan_for_seeds(const Kernel& kernel, const std::vector<Point2>& p, const std::vector<std::uint32_t>& tri,
+                    const std::vector<Point2>& seeds, std::vector<std::uint32_t>& found) {
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t i = 0; i < seeds.size(); ++i)
+    if (found[i] == none && std::isfinite(seeds[i].x) && std::isfinite(seeds[i].y)) order.push_back(i);
+  if (order.empty()) return;
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return seeds[a].x < seeds[b].x; });
   const std::size_t T = tri.size() / 3;
   for (std::uint32_t t = 0; t < T; ++t) {
@@ -37,6 +40,95 @@ std::vector<std::uint32_t> locate_seeds(const Kernel& kernel, const std::vector<
           kernel.orient2d(c, a, q) != Sign::negative)
         found[*it] = t;
     }
+  }
+}
+
+inline constexpr std::uint64_t none64 = ~std::uint64_t{0};
+
+/// locate_seeds' answer for a seed q in the closed triangle t, whose edge k has q on its line
+/// when zero[k]: t itself inside; on an edge, the smaller of its two triangles; at a vertex, the
+/// smallest triangle around it.
+inline std::uint32_t first_containing(const std::vector<std::uint32_t>& he, std::uint32_t t, const bool zero[3]) {
+  const int zeros = zero[0] + zero[1] + zero[2];
+  if (zeros == 0) return t;
+  if (zeros == 1) {
+    const std::uint32_t e = 3 * t + (zero[0] ? 0u : zero[1] ? 1u : 2u);
+    return he[e] == none ? t : std::min(t, he[e] / 3);
+  }
+  // Two zeros: q is the vertex where the two edges meet, the start of the later one.
+  const std::uint32_t e0 = 3 * t + (!zero[0] ? 2u : !zero[1] ? 0u : 1u);  // the edge leaving it after the zero edge into it
+  std::uint32_t best = t, e = e0;
+  for (;;) {  // counter-clockwise around the vertex: the half-edge leaving it in the next triangle
+    const std::uint32_t twin = he[prev(e)];
+    if (twin == none || twin == e0) break;
+    e = twin;
+    best = std::min(best, e / 3);
+  }
+  if (he[prev(e)] == none) {  // reached the hull: the rest clockwise from the start
+    for (e = e0; he[e] != none;) {
+      e = next(he[e]);
+      best = std::min(best, e / 3);
+    }
+  }
+  return best;
+}
+
+/// For each seed, the first triangle containing it (closed: a seed on an edge or at a vertex
+/// gets the containing triangle with the smallest index), or none when it is outside every
+/// triangle or not finite. The triangles must cover a convex region (the mesh before eating:
+/// the convex hull). Exact: orient2d only. Each seed is found by a walk (a remembering
+/// stochastic visibility walk) from the previous seed's triangle, the seeds along a Hilbert
+/// curve: about sqrt(T k) steps for k seeds spread over T triangles, where testing every
+/// triangle cost O(T log k). The walks share a budget of `budget` steps (default 4 T + 64 k);
+/// should they run past it, the seeds left are found by scan_for_seeds.
+template <class Kernel>
+std::vector<std::uint32_t> locate_seeds(const Kernel& kernel, const std::vector<Point2>& p,
+                                        const std::vector<std::uint32_t>& tri, const std::vector<std::uint32_t>& he,
+                                        const std::vector<Point2>& seeds, std::uint64_t budget = none64) {
+  std::vector<std::uint32_t> found(seeds.size(), none);
+  const std::size_t T = tri.size() / 3;
+  if (seeds.empty() || T == 0) return found;
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t i = 0; i < seeds.size(); ++i)
+    if (std::isfinite(seeds[i].x) && std::isfinite(seeds[i].y)) order.push_back(i);
+  {
+    detail::huge_vector<std::uint64_t> keys, scratch;
+    detail::hilbert_order(seeds.data(), order.data(), order.data() + order.size(), keys, scratch);
+  }
+  detail::SplitMix64 rng{detail::brio_seed};
+  if (budget == none64) budget = 4 * std::uint64_t{T} + 64 * std::uint64_t{order.size()};
+  std::uint32_t t = 0;
+  for (const std::uint32_t i : order) {
+    const Point2& q = seeds[i];
+    std::uint32_t entered = none;
+    bool zero[3] = {false, false, false}, outside = false;
+    for (;;) {
+      if (budget-- == 0) {
+        scan_for_seeds(kernel, p, tri, seeds, found);
+        return found;
+      }
+      const std::uint32_t first = rng.below(3);
+      bool moved = false;
+      for (std::uint32_t j = 0; j < 3 && !moved; ++j) {
+        const std::uint32_t k = (first + j) % 3, e = 3 * t + k;
+        if (e == entered) {  // q is strictly inside the edge it came through
+          zero[k] = false;
+          continue;
+        }
+        const Sign o = kernel.orient2d(p[tri[e]], p[tri[next(e)]], q);
+        zero[k] = o == Sign::zero;
+        if (o != Sign::negative) continue;
+        if (he[e] == none) {  // beyond a hull edge of a convex region: in no triangle
+          outside = true;
+          break;
+        }
+        entered = he[e];
+        t = entered / 3;
+        moved = true;
+      }
+      if (outside || !moved) break;
+    }
+    if (!outside) found[i] = first_containing(he, t, zero);
   }
   return found;
 }
@@ -100,14 +192,14 @@ void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const Const
     }
     for (std::size_t t = 0; t < T; ++t) eaten[t] = depth[t] % 2 == 0;
   }
-  for (std::uint32_t t : locate_seeds(kernel, r.vertices, r.triangles, options.holes))
+  for (std::uint32_t t : locate_seeds(kernel, r.vertices, r.triangles, he, options.holes))
     if (t != none) flood(he, seg, t, eaten, static_cast<unsigned char>(1), stack);
 
   r.region.assign(T, none);
   {
     std::vector<Point2> seeds;
     for (const RegionSeed& s : options.regions) seeds.push_back(s.point);
-    const std::vector<std::uint32_t> at = locate_seeds(kernel, r.vertices, r.triangles, seeds);
+    const std::vector<std::uint32_t> at = locate_seeds(kernel, r.vertices, r.triangles, he, seeds);
     // A fill with a fresh value per seed, so a later seed overwrites an earlier one.
     for (std::uint32_t k = 0; k < at.size(); ++k)
       if (at[k] != none) flood(he, seg, at[k], r.region, k, stack);
