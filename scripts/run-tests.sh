@@ -25,9 +25,13 @@ stage "AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 sanitize="-fsanitize=address,undefined,float-cast-overflow,float-divide-by-zero -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # The Python module is OFF here: an ASan-built extension cannot load into Debian's python3
 # (the ASan runtime must come first in the process), so it is tested in the release stage only.
+# Assertions on here (RelWithDebInfo without its -DNDEBUG), the project's and Boost's, and
+# libstdc++'s checked operator[] and front/back (_GLIBCXX_ASSERTIONS): every other build
+# defines NDEBUG, so this is the one run that checks them.
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWEEPCIRCLE_WERROR=ON \
   -DSWEEPCIRCLE_BUILD_BENCH=OFF -DSWEEPCIRCLE_BUILD_PYTHON=OFF \
-  -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize"
+  -DCMAKE_CXX_FLAGS="$sanitize -D_GLIBCXX_ASSERTIONS" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
+  -DCMAKE_EXE_LINKER_FLAGS="$sanitize"
 cmake --build build/asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/asan --output-on-failure -j "$jobs"

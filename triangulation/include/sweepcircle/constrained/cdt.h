@@ -452,10 +452,11 @@ class ConstrainedMesh {
   /// Inserts a vertex at x, searched for from the triangles of half-edge h; returns its index
   /// (an existing vertex when one is at x). Lawson flips restore constrained Delaunay.
   std::uint32_t insert_vertex(const Point2& x, std::uint32_t h, std::uint32_t s, std::uint32_t t) {
-    // Breadth-first search outwards for a triangle containing x (closed).
-    std::vector<std::uint32_t> queue = {h / 3};
+    // Breadth-first search outwards for a triangle containing x (closed); x is within rounding
+    // of the edge, so the first triangle or two nearly always hold it.
+    std::vector<std::uint32_t>& queue = search_;
+    queue.assign(1, h / 3);
     if (he_[h] != none) queue.push_back(he_[h] / 3);
-    std::vector<std::uint32_t> visited = queue;
     std::uint32_t found = none;
     int zero_edge = -1;
     for (std::size_t k = 0; k < queue.size() && found == none; ++k) {
@@ -482,8 +483,7 @@ class ConstrainedMesh {
       }
       for (std::uint32_t e = 3 * tr; e < 3 * tr + 3; ++e) {
         const std::uint32_t o = he_[e];
-        if (o == none || std::find(visited.begin(), visited.end(), o / 3) != visited.end()) continue;
-        visited.push_back(o / 3);
+        if (o == none || std::find(queue.begin(), queue.end(), o / 3) != queue.end()) continue;
         queue.push_back(o / 3);
       }
     }
@@ -649,7 +649,7 @@ class ConstrainedMesh {
   std::vector<std::uint32_t> left_out_, right_out_, left_seg_, right_seg_;
   std::vector<Task> stack_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> crossed_, fresh_;
-  std::vector<std::uint32_t> seen_, legalize_;
+  std::vector<std::uint32_t> seen_, legalize_, search_;
   std::uint32_t generation_ = 0;
   CrossingPolicy policy_ = CrossingPolicy::reject;
   std::size_t added_limit_ = 0;  // vertices split may add before giving up
