@@ -31,6 +31,7 @@ inline std::uint32_t prev(std::uint32_t e) { return Triangulation::prev(e); }
 }  // namespace constrained_detail
 }  // namespace sweepcircle
 
+#include "../detail/huge_pages.h"
 #include "domain.h"
 
 namespace sweepcircle {
@@ -54,6 +55,7 @@ class ConstrainedMesh {
     policy_ = policy;
     input_count_ = static_cast<std::uint32_t>(points.size());
     added_limit_ = added_limit;
+    detail::reserve_huge(seg_, tri_.size());  // fresh megabytes: first-touch faults in 2 MiB pages
     seg_.assign(tri_.size(), none);
     out_edge_.assign(p_.size(), none);
     for (std::uint32_t e = 0; e < tri_.size(); ++e) out_edge_[tri_[e]] = e;
@@ -64,6 +66,15 @@ class ConstrainedMesh {
 
   /// Constrains the straight segment a-b (distinct vertices of the mesh) as input segment s.
   void insert(std::uint32_t a, const std::uint32_t b, std::uint32_t s, const Segment* segments) {
+    // The common case first (outlines, meshes' boundaries): a-b is already an edge. Vertex
+    // numbers only, no predicate.
+    if (a != b) {
+      const std::uint32_t e = find_edge(a, b);
+      if (e != none) {
+        mark(e, s);
+        return;
+      }
+    }
     while (a != b) {
       // Around a: an edge along the segment (continue from its far end), or the triangle whose
       // wedge at a contains the direction to b (the walk starts there).
@@ -676,7 +687,8 @@ ConstrainedTriangulation triangulate_constrained(const Point2* points, std::size
   }
   Triangulation t = triangulate(points, n, options.delaunay, kernel);
   ConstrainedTriangulation r;
-  r.vertices.assign(points, points + n);  // after the sweep, so its peak memory is not raised
+  detail::reserve_huge(r.vertices, n);  // after the sweep, so its peak memory is not raised
+  r.vertices.assign(points, points + n);
   r.triangles = std::move(t.triangles);
   r.halfedges = std::move(t.halfedges);
   r.hull = std::move(t.hull);
@@ -696,7 +708,7 @@ ConstrainedTriangulation triangulate_constrained(const Point2* points, std::size
       // in an order near the sweep's, from their end met first: the walks then stay in cache.
       // Under split the given order is kept (the result depends on it).
       std::vector<std::uint64_t> order;
-      order.reserve(m);
+      detail::reserve_huge(order, m);
       for (std::size_t s = 0; s < m; ++s) {
         const std::uint32_t a = r.vertex_of[segments[s].a], b = r.vertex_of[segments[s].b];
         if (a == b) continue;

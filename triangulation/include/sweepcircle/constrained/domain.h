@@ -195,6 +195,7 @@ void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const Const
   for (std::uint32_t t : locate_seeds(kernel, r.vertices, r.triangles, he, options.holes))
     if (t != none) flood(he, seg, t, eaten, static_cast<unsigned char>(1), stack);
 
+  detail::reserve_huge(r.region, T);
   r.region.assign(T, none);
   {
     std::vector<Point2> seeds;
@@ -206,7 +207,7 @@ void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const Const
   }
 
   // Compact: renumber the kept triangles, drop links to eaten ones.
-  std::vector<std::uint32_t> new_id(T, none);
+  detail::huge_vector<std::uint32_t> new_id(T, none);
   std::uint32_t kept = 0;
   for (std::size_t t = 0; t < T; ++t)
     if (!eaten[t]) new_id[t] = kept++;
