@@ -506,6 +506,7 @@ TEST(Constrained, VerifierRejectsAMarkOnAnotherSegmentsPieces) {
 // over 2^2000 (an overflowing extent) and not finite (none); on Delaunay and on constrained
 // (split) meshes; by the walks alone and with their budget cut short.
 TEST(Constrained, SeedLocationMatchesTestingEveryTriangle) {
+  int constrained_rounds = 0;
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> u(0, 12);
   for (int round = 0; round < 40; ++round) {
@@ -513,15 +514,22 @@ TEST(Constrained, SeedLocationMatchesTestingEveryTriangle) {
     for (Point2& q : p) q = {double(u(rng)), double(u(rng))};
     if (round % 4 == 3) p.push_back({-0x1p1000, 0x1p1000}), p.push_back({0x1p1000, -0x1p1000});
     ConstrainedTriangulation r = sweepcircle::triangulate_constrained(p.data(), p.size(), nullptr, 0);
+    std::vector<Segment> s;
+    ConstrainedOptions o;
     if (round % 2 == 1) {  // constrained: some random segments, crossings split
-      std::vector<Segment> s;
-      for (std::uint32_t k = 0; k < 8; ++k) s.push_back({k * 7 % 60, (k * 13 + 5) % 60});
-      ConstrainedOptions o;
+      std::vector<Segment> t;
+      for (std::uint32_t k = 0; k < 8; ++k) t.push_back({k * 7 % 60, (k * 13 + 5) % 60});
       o.crossings = sweepcircle::CrossingPolicy::split;
       try {
-        r = sweepcircle::triangulate_constrained(p.data(), p.size(), s.data(), s.size(), o);
+        r = sweepcircle::triangulate_constrained(p.data(), p.size(), t.data(), t.size(), o);
+        s = t;
+        ++constrained_rounds;
       } catch (const sweepcircle::SegmentError&) {
       }
+    }
+    {
+      const auto v = sweepcircle::verify_constrained(r, s.data(), s.size(), o);
+      ASSERT_TRUE(v.ok()) << "round " << round << ": " << v.summary();
     }
     std::vector<Point2> seeds;
     switch (round % 4) {
@@ -561,6 +569,7 @@ TEST(Constrained, SeedLocationMatchesTestingEveryTriangle) {
       EXPECT_EQ(found[i], expected) << "round " << round << ", seed " << i << " (" << seeds[i].x << ", " << seeds[i].y << ")";
     }
   }
+  EXPECT_GE(constrained_rounds, 5);  // the split meshes were built, not all refused
 }
 
 TEST(Constrained, VerifierCatchesAMissingSegment) {
