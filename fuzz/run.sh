@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Runs a fuzzing campaign; with --merge folds its results back into the repository.
-# Usage: fuzz/run.sh [--merge] TARGET|all SECONDS [JOBS]
+# Usage: fuzz/run.sh [--merge] [--cpu] TARGET|all SECONDS [JOBS]
 #   --merge  afterwards merge the new inputs that add coverage into fuzz/corpus/<target>/
 #            (-merge=1) and copy the minimised crashers into fuzz/crashers/<target>/; without
 #            it nothing in the checkout changes (results stay under build/fuzz/campaign/)
+#   --cpu    SECONDS is the fuzzer's own CPU time (user + system, read from /proc every 10 s;
+#            stopped by SIGINT when reached), not wall time: a campaign's CPU-hours stay
+#            the same when other work shares the machine (JOBS must be 1)
 #   TARGET   a fuzz target name (orient2d, incircle, ...; see build/fuzz/fuzz/targets.txt)
 #   SECONDS  campaign length per target
 #   JOBS     parallel fuzzing processes (libFuzzer -fork=JOBS when > 1); default 1
@@ -18,10 +21,17 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
-merge=0
-[ "${1:-}" = --merge ] && { merge=1; shift; }
-[ $# -ge 2 ] || { sed -n '3,9p' "$0" >&2; exit 2; }
+merge=0 cpu=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --merge) merge=1; shift ;;
+    --cpu) cpu=1; shift ;;
+    *) break ;;
+  esac
+done
+[ $# -ge 2 ] || { sed -n '3,12p' "$0" >&2; exit 2; }
 target=$1 seconds=$2 jobs=${3:-1}
+[ "$cpu" = 0 ] || [ "$jobs" = 1 ] || { echo "run.sh: --cpu needs JOBS 1 (a forked campaign's CPU time is its children's)" >&2; exit 2; }
 build=${FUZZ_BUILD:-$root/build/fuzz}
 
 if [ -n "${FUZZ_OUT:-}" ]; then
@@ -45,12 +55,26 @@ for t in "${targets[@]}"; do
   elif [[ " $kernel_targets " == *" $t "* ]]; then dict=(-dict="$here/dict/kernel.dict"); fi
   parallel=()
   [ "$jobs" -gt 1 ] && parallel=(-fork="$jobs")
-  echo "=== $t: fuzzing for ${seconds}s (jobs $jobs) ==="
+  echo "=== $t: fuzzing for ${seconds}s$([ "$cpu" = 1 ] && echo ' of CPU time') (jobs $jobs) ==="
   # The first directory receives new inputs: the scratch one, never the checked-in corpus.
+  wall=$seconds
+  [ "$cpu" = 1 ] && wall=$((seconds * 20))  # a cap only: the CPU budget stops it
   set +e
-  "$bin" -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
-    "${dict[@]}" "${parallel[@]}" ${FUZZ_FLAGS:-} "$work/new" "$here/corpus/$t" 2>&1 | tee "$work/log" |
-    grep -E '^(stat::|==[0-9]+==ERROR|sweepcircle fuzz|  point|#[0-9]+\s+DONE)'
+  "$bin" -max_total_time="$wall" -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
+    "${dict[@]}" "${parallel[@]}" ${FUZZ_FLAGS:-} "$work/new" "$here/corpus/$t" > "$work/log" 2>&1 &
+  pid=$!
+  if [ "$cpu" = 1 ]; then
+    ticks=$(getconf CLK_TCK)
+    while kill -0 "$pid" 2>/dev/null; do
+      # Fields 14 and 15 of /proc/PID/stat (after the parenthesised name): utime, stime.
+      used=$(sed 's/.*) //' "/proc/$pid/stat" 2>/dev/null | awk -v t="$ticks" '{ print int(($12 + $13) / t) }')
+      [ -n "$used" ] && [ "$used" -ge "$seconds" ] && { kill -INT "$pid"; break; }
+      sleep 10
+    done
+    echo "$t: ${used:-0} CPU seconds"
+  fi
+  wait "$pid"
+  grep -E '^(stat::|==[0-9]+==ERROR|sweepcircle fuzz|  point|#[0-9]+\s+DONE)' "$work/log"
   set -e
   echo "$t: $(ls "$work/new" | wc -l) new inputs in ${work#$root/}/new"
   shopt -s nullglob

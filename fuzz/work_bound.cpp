@@ -92,9 +92,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto& s = t.stats;
   const double sites = static_cast<double>(std::max<std::size_t>(s.sites, 1));
   const double work = static_cast<double>(s.incircle_tests + s.orient2d_tests + s.table_searches + s.walk_steps);
-  // c0 with the largest hash table triangulate() makes for this many sites (h <= sites + 1).
+  // The table allowance of the largest hash table triangulate() makes for this many sites (h <= sites + 1).
   const sweepcircle::detail::WorkBound bound(std::min<std::size_t>(s.hash_size ? s.hash_size : 1, s.sites + 1));
-  const double allowed = 3.0 * static_cast<double>(bound.at(s.sites)) + 128 * sites;
+  const double allowed = 3.0 * static_cast<double>(bound.total_at(s.sites)) + 128 * sites;
   if (work > allowed) fail(p, "work above the guarantee's bound", work, allowed);
   return 0;
 }

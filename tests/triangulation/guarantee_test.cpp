@@ -254,6 +254,18 @@ TEST(Guarantee, StatsSayWhichPathRanAndWhy) {
   EXPECT_NE(l.stats.switch_reason.find("pole"), std::string::npos) << l.stats.switch_reason;
 }
 
+// Points on the outlines of circles (CAD holes, contour lines) cascade flips through every circle
+// the sweep cuts, from the first sites on. Only hash-table steps draw on the first sites'
+// allowance (WorkBound), so the sweep leaves such an order early: after 842 sites at 1e5 (2,594
+// when the whole allowance covered any work).
+TEST(Guarantee, AnOrderExpensiveFromTheStartIsLeftEarly) {
+  const auto p = sweepcircle::point_sets::generate(Family::circles, 100000, 1);
+  const Triangulation t = checked(p, Algorithm::automatic, true);
+  EXPECT_EQ(t.stats.algorithm_used, Algorithm::incremental);
+  EXPECT_GT(t.stats.switched_after_sites, 0u);
+  EXPECT_LE(t.stats.switched_after_sites, 1200u) << t.stats.switch_reason;
+}
+
 TEST(Guarantee, OutlineWithThePoleInsideIsSweptWithConstantWorkPerSite) {
   // The pole is the bounding-box centre inside a first triangle around it (the paper's pole):
   // a square outline, swept from its centre, costs about one flip per site at every size.

@@ -44,19 +44,26 @@
 namespace sweepcircle {
 namespace detail {
 
-/// The guarantee's bound on the work after i sites: c1 * i * ceil(log2 i) + c0, where c0 covers
-/// the first sites' searches of a still nearly empty hash table of h buckets (about h in all).
+/// The guarantee's bound on the work after i sites: c1 * i * ceil(log2 i) + c0 units, not counting
+/// up to 64 h hash-table steps: the first sites' searches of a still nearly empty table of h
+/// buckets (about h in all). Only table steps draw on that allowance, so an order that is
+/// expensive from the start (flips cascading through the outlines near the pole) is left after
+/// a few thousand sites, not after the allowance has been spent on flips too.
 /// Calibrated so that no benchmark family of the paper trips it (see README, "The guarantee").
 struct WorkBound {
   static constexpr std::uint64_t c1 = 3;
-  std::uint64_t c0;
-  explicit WorkBound(std::size_t hash_size) : c0(8192 + 64 * std::uint64_t{hash_size}) {}
+  static constexpr std::uint64_t c0 = 8192;
+  std::uint64_t table_allowance;
+  explicit WorkBound(std::size_t hash_size) : table_allowance(64 * std::uint64_t{hash_size}) {}
   static std::uint64_t log2_ceil(std::uint64_t i) noexcept {
     std::uint64_t log = 0;
     while ((std::uint64_t{1} << log) < i) ++log;
     return log;
   }
+  /// The bound on the work counted (table steps beyond the allowance included).
   std::uint64_t at(std::uint64_t i) const noexcept { return c1 * i * log2_ceil(i) + c0; }
+  /// The bound on all the work, table steps included.
+  std::uint64_t total_at(std::uint64_t i) const noexcept { return at(i) + table_allowance; }
 };
 
 /// Which way along the frontier: right = counter-clockwise (next), left = clockwise (prev).
@@ -152,6 +159,7 @@ class SweepCircle {
     const double h = 1 + std::floor(static_cast<double>(m_) / std::max(1.0, k));
     c_.frontier.init(m_, static_cast<std::size_t>(std::min(h, static_cast<double>(m_) + 1)), c_.mesh.tri);
     bound_ = WorkBound(c_.frontier.hash_size());
+    table_allowance_left_ = bound_.table_allowance;
     c_.frontier.init_triangle(0, 1, 2, c_.mesh.add_triangle(0, 1, 2, none, none, none));
     for (std::uint32_t v = 0; v < 3; ++v) c_.frontier.remember(v, angle_of(c_.pts[v]));
   }
@@ -177,7 +185,9 @@ class SweepCircle {
     if (p == pole_) return defer(v, c_.frontier.start);
     std::uint64_t table_steps = 0;
     const std::uint32_t hint = c_.frontier.hint(angle_of(p), table_steps);
-    c_.work += table_steps;
+    const std::uint64_t allowed = std::min(table_steps, table_allowance_left_);
+    table_allowance_left_ -= allowed;
+    c_.work += table_steps - allowed;
     c_.stats.count(&Stats::table_searches, table_steps);
     // The hit edge (L, R): the one whose sector [L, R) holds v, i.e. orient(O, L, v) >= 0 and
     // orient(O, R, v) < 0 -- exactly one edge satisfies both. Walk from the hint toward v, the
@@ -391,6 +401,7 @@ class SweepCircle {
   Frame frame_;
   bool budgeted_;
   WorkBound bound_{0};
+  std::uint64_t table_allowance_left_ = 0;  // hash-table steps still free (WorkBound)
   std::uint32_t stopped_after_ = 0;
   std::uint64_t work_at_window_ = 0;
   bool previous_window_high_ = false;
