@@ -263,9 +263,12 @@ class Refiner {
       // A segment on the domain's boundary (one side eaten: a hole, the exterior) takes a point
       // on the kept side of the subsegment, or beyond it but not beyond the input line: the
       // kept domain never reaches past the segment into what was eaten (a hole seed a few
-      // ulps from a segment stays eaten).
+      // ulps from a segment stays eaten). Between a subsegment of rounded crossing points and
+      // the input line lies a sliver, and a hole seed in it (or on the subsegment) stays
+      // eaten too: the point must not bring it inside.
       if (boundary && !hull_edge && mesh_.orient(pu, pw, c) == Sign::negative &&
-          (kept_side == Sign::zero || (line_side != Sign::zero && line_side != kept_side)))
+          (kept_side == Sign::zero || (line_side != Sign::zero && line_side != kept_side) ||
+           grows_over_hole_seed(pu, pw, c)))
         return;
       if (hull_edge) {
         const std::size_t H = r_.hull.size();
@@ -313,10 +316,11 @@ class Refiner {
     queue_fresh();
     return true;
   }
-  /// Whether a split point c beyond hull edge u -> w would bring a hole seed strictly inside the
-  /// domain: a seed in triangle (u, c, w) or on the old edge's interior. A seed outside every
-  /// triangle does nothing (ConstrainedOptions::holes), and must not start doing something
-  /// after refinement grew the hull over it.
+  /// Whether a split point c beyond boundary edge u -> w (the kept side on its left) would bring
+  /// a hole seed strictly inside the domain: a seed in triangle (u, c, w) or on the old edge's
+  /// interior. Beyond a hull edge, a seed outside every triangle does nothing
+  /// (ConstrainedOptions::holes), and must not start doing something after refinement grew the
+  /// hull over it; beyond a segment, the seed ate what lies there.
   bool grows_over_hole_seed(const Point2& u, const Point2& w, const Point2& c) const {
     const double x0 = std::min({u.x, w.x, c.x}), x1 = std::max({u.x, w.x, c.x});
     const double y0 = std::min({u.y, w.y, c.y}), y1 = std::max({u.y, w.y, c.y});
