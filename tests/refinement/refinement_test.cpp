@@ -331,9 +331,10 @@ TEST(Refine, SplitsOfAPieceBetweenCrossingPointsKeepAHoleSeedOnItEaten) {
   // Found by fuzz/refine.cpp (fuzz/crashers/refine/crash-479fcd29...; reduced from 25 points
   // and 36 segments): segment 0-2 is split at rounded crossing points, and the hole seed (4/3,
   // 4/3) rounded lies exactly on the piece between two of them, a hair off the input line
-  // 2x + y = 4; the piece bounds the kept domain, the seed eats the other side. A split point beyond the piece but short of the input
-  // line (allowed: the domain never reaches past the input line) brought the seed strictly
-  // inside a kept triangle. Now such a point must not grow over a hole seed.
+  // 2x + y = 4; the piece bounds the kept domain, the seed eats the other side. A split point
+  // beyond the piece but short of the input line (allowed: the domain never reaches past the
+  // input line) brought the seed strictly inside a kept triangle. Now such a point must not grow
+  // over a hole seed.
   const std::vector<Point2> p = {{2, 0}, {0, 2}, {0, 4}, {0, 8}, {3, 6}, {3, 5},
                                  {5, 0}, {0, 0}, {0, 0}, {3, 3}, {8, 6}, {1, 0}};
   const std::vector<Segment> s = {{1, 5}, {3, 8}, {0, 7}, {0, 2}, {11, 4}, {0, 1}, {11, 3}, {6, 2}, {6, 0}};

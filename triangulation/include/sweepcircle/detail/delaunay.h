@@ -4,11 +4,12 @@
 //
 // The guarantee (Algorithm::automatic): the sweep runs under a work budget, c1 * i * ceil(log2 i)
 // + c0 units of work after i sites besides the first hash-table searches (WorkBound,
-// sweep_circle.h; a unit is one exact predicate or one search step). The paper's distributions stay well inside it; an input that defeats the
-// sweep's order (points on outlines, nearly collinear sets) exceeds it, and then every site is
-// inserted again from scratch by randomised incremental insertion (incremental.h), expected
-// O(n log n) on every input. The work wasted before the switch is at most the bound, itself
-// O(n log n); the answer is the same canonical triangulation whichever path produced it.
+// sweep_circle.h; a unit is one exact predicate or one search step). The paper's distributions
+// stay well inside it; an input that defeats the sweep's order (points on outlines, nearly
+// collinear sets) exceeds it, and then every site is inserted again from scratch by randomised
+// incremental insertion (incremental.h), expected O(n log n) on every input. The work wasted
+// before the switch is at most the bound, itself O(n log n); the answer is the same canonical
+// triangulation whichever path produced it.
 #pragma once
 
 #include <chrono>
