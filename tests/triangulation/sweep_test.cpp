@@ -325,6 +325,32 @@ TEST(SweepOptions, StatisticsAreFilled) {
   EXPECT_EQ(triangle_set(plain), triangle_set(t));
 }
 
+// The paper's Table 5 (and Table 7's counts): both basin heuristics save flips against no basin
+// removal, the second (ratio) saves about 4.5 % more than the first (angle), and the sweep makes
+// about 4.30 in-circle tests and 0.60 flips per site. Before the shallow-basin rule
+// (sweep_circle.h) the angle heuristic added 40 % more flips than no basin removal at all.
+TEST(SweepOptions, BothBasinHeuristicsSaveFlipsTheSecondMoreAsInThePapersTable5) {
+  const std::size_t n = 100000;
+  for (Family f : {Family::uniform, Family::gaussian, Family::clusters}) {
+    const auto p = sweepcircle::point_sets::generate(f, n, 1);
+    auto counts = [&](BasinHeuristic b) {
+      Options o;
+      o.algorithm = sweepcircle::Algorithm::sweep;
+      o.basin = b;
+      o.collect_stats = true;
+      return sweepcircle::triangulate(p.data(), p.size(), o).stats;
+    };
+    const sweepcircle::Stats none = counts(BasinHeuristic::none), angle = counts(BasinHeuristic::angle),
+                             ratio = counts(BasinHeuristic::ratio);
+    SCOPED_TRACE(sweepcircle::point_sets::family_name(f));
+    EXPECT_LT(angle.flips, 0.75 * double(none.flips));
+    EXPECT_LT(ratio.flips, 0.98 * double(angle.flips));
+    EXPECT_GT(ratio.flips, 0.90 * double(angle.flips));
+    EXPECT_LT(ratio.flips, 0.62 * double(n));
+    EXPECT_LT(ratio.incircle_tests, 4.40 * double(n));
+  }
+}
+
 // ---- kernels ----------------------------------------------------------------------------
 
 TEST(SweepKernels, ExactAndCountingAgreeWithAdaptive) {

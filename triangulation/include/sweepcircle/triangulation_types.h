@@ -10,8 +10,9 @@
 
 namespace sweepcircle {
 
-/// How basins on the frontier are detected (paper, Section 3.2). Both only choose among valid
-/// moves; the result is the same Delaunay triangulation whichever is used.
+/// How basins on the frontier are detected (paper, Section 3.2); either way a basin found is
+/// filled only as far as it is deep (the shallow-basin rule, sweep_circle.h). Both only choose
+/// among valid moves; the result is the same Delaunay triangulation whichever is used.
 enum class BasinHeuristic {
   none,   ///< no basin removal (walks only)
   angle,  ///< first heuristic: the angle delta at h is below 3 pi / 4 (as in Zalik)

@@ -300,8 +300,10 @@ class SweepCircle {
     if (!(dr > 0) || !(r2 > 0)) return false;
     const double factor = c_.options.basin == BasinHeuristic::ratio ? 2.0 : 1.0;
     const double cross = std::fabs(vx * wy - vy * wx), dot = vx * wx + vy * wy;
-    // sin(d_theta) <= d_theta: a cheap rejection before the arctangent.
+    // sin(d_theta) <= d_theta <= tan(d_theta): a cheap rejection and acceptance before the
+    // arctangent.
     if (dot > 0 && dr <= factor * cross / r1) return false;
+    if (dot > 0 && dr > factor * r2 * cross / dot) return true;
     return dr > factor * r2 * std::atan2(cross, dot);
   }
 
@@ -312,43 +314,51 @@ class SweepCircle {
 
   /// Basin removal (Figure 7) on `side` of the new site v: from v past its neighbour w down to
   /// the bottom (the local minimum of the radius) and up the far rim to its top; then the basin
-  /// is filled bottom-up (fill_basin).
+  /// is filled bottom-up (fill_basin). The sites are numbered in sweep order, so a smaller index
+  /// is a smaller radius (as the sort saw it) and the walks compare indices, not radii.
   void basin(std::uint32_t v, Side side) {
     if (c_.frontier.size < 5) return;
     const std::uint32_t w = step(step(v, side), side);
     if (!basin_test(v, w)) return;
     std::uint32_t b = w;
-    double rb = radius_of(b);
     std::uint32_t steps = 0;
-    for (std::uint32_t x = step(b, side); x != v && ++steps < max_basin_walk; x = step(x, side)) {
-      const double rx = radius_of(x);
-      if (!(rx < rb)) break;
-      b = x, rb = rx;
-    }
+    for (std::uint32_t x = step(b, side); x != v && ++steps < max_basin_walk && x < b; x = step(x, side)) b = x;
     std::uint32_t top = b;
-    double rt = rb;
-    for (std::uint32_t x = step(top, side); x != v && ++steps < 2 * max_basin_walk; x = step(x, side)) {
-      const double rx = radius_of(x);
-      if (!(rx > rt)) break;
-      top = x, rt = rx;
-    }
+    for (std::uint32_t x = step(top, side); x != v && ++steps < 2 * max_basin_walk && x > top; x = step(x, side))
+      top = x;
     c_.stats.count(&Stats::basins_found);
     const auto [left, right] = ends(v, top, side);
     fill_basin(left, b, right);
   }
 
+  /// A basin is filled only as far as it is deep: while the higher rim lies at least this many
+  /// basin widths (the distance between the rims) above the vertex to be covered. A shallow
+  /// basin's ears are flat triangles that are flipped at once; the sweep covers it better later.
+  /// This is the shallow-basin rule of Zalik's sweep line (the paper's [39]), in polar terms; the
+  /// paper does not restate it. 0.4 is calibrated on the paper's Table 5: with it the two basin
+  /// tests save 34-37 % of the flips against no basin removal and the ratio test 4.5 % more than
+  /// the angle test, 4.30 in-circle tests and 0.58 flips per site at 1M uniform points (the
+  /// paper: 4.30 and 0.60; without the rule the angle test added flips). See README.
+  static constexpr double min_basin_depth = 0.4;
+
   /// Fills the basin left -> ... -> bottom -> ... -> right (counter-clockwise) bottom-up, as
   /// the paper's monotone-polygon triangulation does: the ear at the lowest vertex, then at the
-  /// lower of its two neighbours, and so on, while the ear is valid (exact) -- each step a valid
-  /// ear, so the frontier stays strictly star-shaped.
+  /// lower of its two neighbours, and so on, while the basin is deep (min_basin_depth) and the
+  /// ear is valid (exact) -- each step a valid ear, so the frontier stays strictly star-shaped.
   void fill_basin(std::uint32_t left, std::uint32_t bottom, std::uint32_t right) {
+    const double wx = frame_.dx(c_.pts[left]) - frame_.dx(c_.pts[right]);
+    const double wy = frame_.dy(c_.pts[left]) - frame_.dy(c_.pts[right]);
+    const double min_depth2 = (wx * wx + wy * wy) * (min_basin_depth * min_basin_depth);
+    const double rim = std::max(radius_of(left), radius_of(right));
     std::uint32_t b = bottom;
     while (b != left && b != right) {
+      const double depth = rim - radius_of(b);
+      if (!(depth > 0) || depth * depth < min_depth2) return;
       const std::uint32_t a = c_.frontier.prev(b), c = c_.frontier.next(b);
       if (!ear_valid(a, b, c)) return;
       add_ear(a, b, c);
       c_.stats.count(&Stats::basin_triangles);
-      b = a == left ? c : c == right ? a : (radius_of(a) < radius_of(c) ? a : c);
+      b = a == left ? c : c == right ? a : (a < c ? a : c);
     }
   }
 
