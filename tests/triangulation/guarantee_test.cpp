@@ -256,7 +256,7 @@ TEST(Guarantee, StatsSayWhichPathRanAndWhy) {
 
 // Points on the outlines of circles (CAD holes, contour lines) cascade flips through every circle
 // the sweep cuts, from the first sites on. Only hash-table steps draw on the first sites'
-// allowance (WorkBound), so the sweep leaves such an order early: after 842 sites at 1e5 (2,594
+// allowance (WorkBound), so the sweep leaves such an order early: after 779 sites at 1e5 (2,594
 // when the whole allowance covered any work).
 TEST(Guarantee, AnOrderExpensiveFromTheStartIsLeftEarly) {
   const auto p = sweepcircle::point_sets::generate(Family::circles, 100000, 1);
@@ -264,6 +264,31 @@ TEST(Guarantee, AnOrderExpensiveFromTheStartIsLeftEarly) {
   EXPECT_EQ(t.stats.algorithm_used, Algorithm::incremental);
   EXPECT_GT(t.stats.switched_after_sites, 0u);
   EXPECT_LE(t.stats.switched_after_sites, 1200u) << t.stats.switch_reason;
+}
+
+// With c1 = 3 the budget let the sweep spend about four times the incremental insertion's work
+// before it gave up: the boundary family at 1e4 swept all its sites, ran out while finishing
+// and started over; a 1:8 rectangle's outline at 1e5 was left after 88,576 sites. With c1 = 2
+// (and the list steps after a failed table search drawing on the table's allowance, so the
+// paper's distributions still never trip it) both are left within a few thousand sites.
+TEST(Guarantee, OutlineOrdersCostlierThanTheFallbackAreLeftEarly) {
+  const struct {
+    Family family;
+    std::size_t n, leave_within;
+  } cases[] = {{Family::boundary, 10000, 2500}, {Family::rectangle_outline, 100000, 4000}};
+  for (const auto& c : cases) {
+    const auto p = sweepcircle::point_sets::generate(c.family, c.n, 1);
+    const Triangulation t = checked(p, Algorithm::automatic, true);
+    SCOPED_TRACE(sweepcircle::point_sets::family_name(c.family));
+    EXPECT_EQ(t.stats.algorithm_used, Algorithm::incremental);
+    EXPECT_GT(t.stats.switched_after_sites, 0u);
+    EXPECT_LE(t.stats.switched_after_sites, c.leave_within) << t.stats.switch_reason;
+  }
+  for (Family f : {Family::uniform, Family::gaussian, Family::clusters}) {
+    const auto p = sweepcircle::point_sets::generate(f, 100000, 1);
+    EXPECT_EQ(checked(p, Algorithm::automatic, true).stats.algorithm_used, Algorithm::sweep)
+        << sweepcircle::point_sets::family_name(f);
+  }
 }
 
 TEST(Guarantee, OutlineWithThePoleInsideIsSweptWithConstantWorkPerSite) {

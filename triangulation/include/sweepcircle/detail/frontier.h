@@ -90,10 +90,11 @@ class Frontier {
     if (entry == v) entry = none;
   }
   /// A frontier vertex near `pseudo_angle`: the first live entry at or before its bucket, else
-  /// start. `steps` counts the entries inspected: at most 64 while the frontier is small
-  /// against the table (the first sites), as the table is then nearly empty and walking the
-  /// short frontier list from start is cheaper than scanning many empty buckets.
-  std::uint32_t hint(double pseudo_angle, std::uint64_t& steps) const noexcept {
+  /// start (`from_start` says so). `steps` counts the entries inspected: at most 64 while the
+  /// frontier is small against the table (the first sites), as the table is then nearly empty
+  /// and walking the short frontier list from start is cheaper than scanning many empty buckets.
+  std::uint32_t hint(double pseudo_angle, std::uint64_t& steps, bool& from_start) const noexcept {
+    from_start = false;
     const auto h = static_cast<std::uint32_t>(table_.size());
     std::uint32_t b = bucket(pseudo_angle);
     for (std::uint32_t j = 0, limit = std::uint64_t{size} * 16 < h ? std::min<std::uint32_t>(h, 64) : h; j < limit; ++j) {
@@ -102,6 +103,7 @@ class Frontier {
       if (x != none) return x;
       b = b == 0 ? h - 1 : b - 1;
     }
+    from_start = true;
     return start;
   }
 

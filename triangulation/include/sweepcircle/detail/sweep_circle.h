@@ -45,13 +45,15 @@ namespace sweepcircle {
 namespace detail {
 
 /// The guarantee's bound on the work after i sites: c1 * i * ceil(log2 i) + c0 units, not counting
-/// up to 64 h hash-table steps: the first sites' searches of a still nearly empty table of h
-/// buckets (about h in all). Only table steps draw on that allowance, so an order that is
-/// expensive from the start (flips cascading through the outlines near the pole) is left after
-/// a few thousand sites, not after the allowance has been spent on flips too.
-/// Calibrated so that no benchmark family of the paper trips it (see README, "The guarantee").
+/// up to 64 h steps of the first sites' searches of a still nearly empty table of h buckets
+/// (about h in all): the table steps, and the frontier list steps after the table gave up.
+/// Only those searches draw on that allowance, so an order that is expensive from the start
+/// (flips cascading through the outlines near the pole) is left after a few thousand sites,
+/// not after the allowance has been spent on flips too. Calibrated so that no benchmark family
+/// of the paper trips it, up to 1e7 points (see README, "The guarantee"); c1 = 3 let the sweep
+/// spend up to 4x the incremental insertion's work on outline orders before it gave up.
 struct WorkBound {
-  static constexpr std::uint64_t c1 = 3;
+  static constexpr std::uint64_t c1 = 2;
   static constexpr std::uint64_t c0 = 8192;
   std::uint64_t table_allowance;
   explicit WorkBound(std::size_t hash_size) : table_allowance(64 * std::uint64_t{hash_size}) {}
@@ -184,11 +186,11 @@ class SweepCircle {
     const Point2& p = c_.pts[v];
     if (p == pole_) return defer(v, c_.frontier.start);
     std::uint64_t table_steps = 0;
-    const std::uint32_t hint = c_.frontier.hint(angle_of(p), table_steps);
-    const std::uint64_t allowed = std::min(table_steps, table_allowance_left_);
-    table_allowance_left_ -= allowed;
-    c_.work += table_steps - allowed;
+    bool from_start = false;
+    const std::uint32_t hint = c_.frontier.hint(angle_of(p), table_steps, from_start);
+    spend_on_search(table_steps);
     c_.stats.count(&Stats::table_searches, table_steps);
+    const std::uint64_t work_before_list = c_.work;
     // The hit edge (L, R): the one whose sector [L, R) holds v, i.e. orient(O, L, v) >= 0 and
     // orient(O, R, v) < 0 -- exactly one edge satisfies both. Walk from the hint toward v, the
     // direction chosen exactly: counter-clockwise when v is not clockwise of the hint.
@@ -212,6 +214,12 @@ class SweepCircle {
       from = to, s_from = s_to;
     }
     c_.safety.spend(1);
+    // The table gave up (nearly empty): the list steps from start are the table's cost too.
+    if (from_start) {
+      const std::uint64_t list_work = c_.work - work_before_list;
+      c_.work = work_before_list;
+      spend_on_search(list_work);
+    }
     if (!found) {
       if constexpr (exact) throw std::logic_error("sweepcircle: no frontier sector holds a site");
       return defer(v, hint);
@@ -244,6 +252,13 @@ class SweepCircle {
       basin(v, Side::right);
       basin(v, Side::left);
     }
+  }
+
+  /// Counts `steps` of a search of the nearly empty table as work once the allowance is spent.
+  void spend_on_search(std::uint64_t steps) noexcept {
+    const std::uint64_t allowed = std::min(steps, table_allowance_left_);
+    table_allowance_left_ -= allowed;
+    c_.work += steps - allowed;
   }
 
   /// v is inserted after the sweep, its walk starting at the triangle of frontier vertex near.
@@ -411,7 +426,7 @@ class SweepCircle {
   Frame frame_;
   bool budgeted_;
   WorkBound bound_{0};
-  std::uint64_t table_allowance_left_ = 0;  // hash-table steps still free (WorkBound)
+  std::uint64_t table_allowance_left_ = 0;  // search steps still free (WorkBound)
   std::uint32_t stopped_after_ = 0;
   std::uint64_t work_at_window_ = 0;
   bool previous_window_high_ = false;
