@@ -27,6 +27,9 @@ void Paper::ksweep() {
       Spec s = spec("adaptive", "uniform", n, 0);
       s.k = k;
       s.stats = true;
+      // The paper's algorithm alone: a tiny k scans many empty buckets per site, which the
+      // guarantee's budget (Algorithm::automatic) would hand to the incremental insertion.
+      s.path = "sweep";
       // Two runs, the faster kept: on a shared machine the minimum is the least disturbed.
       Result res = r_.run("ksweep", 0, s).result;  // copy: records may reallocate
       const Result again = r_.run("ksweep", 1, s).result;
@@ -44,7 +47,8 @@ void Paper::ksweep() {
     }
   }
   md += "Faster of two runs per k (seed 1), statistics on. \"triangulation s\" is the sweep phase "
-        "(the paper's Figure 11); ns/point is the whole call. Plots: `ksweep_time.svg`, "
+        "(the paper's Figure 11); ns/point is the whole call; `Algorithm::sweep` (the paper's "
+        "algorithm alone, no work budget). Plots: `ksweep_time.svg`, "
         "`ksweep_searches.svg`.\n\n";
   md += table({"n", "k", "h", "triangulation s", "ns/point", "table-search/site",
                "list-search/site", "total/site"},

@@ -145,9 +145,17 @@ inline void put_stats(const Stats& st, Out& out, const std::string& frontier_fil
   }
 }
 
+inline Algorithm parse_path(const std::string& p) {
+  if (p == "automatic") return Algorithm::automatic;
+  if (p == "sweep") return Algorithm::sweep;
+  if (p == "incremental") return Algorithm::incremental;
+  throw std::invalid_argument("unknown path '" + p + "' (automatic, sweep, incremental)");
+}
+
 template <class Kernel>
 void run_sweep(std::vector<Point2>& points, const Spec& s, Out& out, Kernel& kernel) {
   Options o;
+  o.algorithm = parse_path(s.path);
   o.hash_k = s.k;
   o.basin = parse_basin(s.basin);
   o.collect_stats = s.stats;

@@ -21,6 +21,7 @@ struct Spec {
   std::uint64_t seed = 1;
   double tilt = 0;                ///< grid only
   double k = 0;                   ///< Options::hash_k (0: cbrt(n))
+  std::string path = "automatic"; ///< Options::algorithm: automatic | sweep | incremental
   std::string basin = "ratio";    ///< none | angle | ratio
   bool stats = false;             ///< Options::collect_stats
   bool verify = false;            ///< run sweepcircle::verify after the timed run
@@ -37,7 +38,7 @@ struct Spec {
     std::vector<std::string> a = {
         "algo=" + algo,           "family=" + family,         "n=" + std::to_string(n),
         "seed=" + std::to_string(seed), "tilt=" + tilt_text.str(), "k=" + k_text.str(),
-        "basin=" + basin,         "stats=" + std::to_string(stats),
+        "basin=" + basin,         "path=" + path,             "stats=" + std::to_string(stats),
         "verify=" + std::to_string(verify), "warm=" + std::to_string(warm),
         "timeout=" + std::to_string(timeout)};
     if (!frontier_file.empty()) a.push_back("frontier=" + frontier_file);
@@ -57,6 +58,7 @@ struct Spec {
       else if (key == "tilt") s.tilt = std::stod(value);
       else if (key == "k") s.k = std::stod(value);
       else if (key == "basin") s.basin = value;
+      else if (key == "path") s.path = value;
       else if (key == "stats") s.stats = value == "1";
       else if (key == "verify") s.verify = value == "1";
       else if (key == "warm") s.warm = value == "1";
