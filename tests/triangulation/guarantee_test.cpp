@@ -255,9 +255,10 @@ TEST(Guarantee, StatsSayWhichPathRanAndWhy) {
 }
 
 // Points on the outlines of circles (CAD holes, contour lines) cascade flips through every circle
-// the sweep cuts, from the first sites on. Only hash-table steps draw on the first sites'
-// allowance (WorkBound), so the sweep leaves such an order early: after 779 sites at 1e5 (2,594
-// when the whole allowance covered any work).
+// the sweep cuts, from the first sites on. Only the searches of the nearly empty hash table (its
+// steps, and the list steps after it gave up) draw on the first sites' allowance (WorkBound), so
+// the sweep leaves such an order early: after 779 sites at 1e5 (2,594 when the whole allowance
+// covered any work).
 TEST(Guarantee, AnOrderExpensiveFromTheStartIsLeftEarly) {
   const auto p = sweepcircle::point_sets::generate(Family::circles, 100000, 1);
   const Triangulation t = checked(p, Algorithm::automatic, true);

@@ -338,7 +338,7 @@ TEST(SweepOptions, BothBasinHeuristicsSaveFlipsTheSecondMoreAsInThePapersTable5)
       o.algorithm = sweepcircle::Algorithm::sweep;
       o.basin = b;
       o.collect_stats = true;
-      return sweepcircle::triangulate(p.data(), p.size(), o).stats;
+      return checked(p, o).stats;  // verified exactly, as every triangulation here
     };
     const sweepcircle::Stats none = counts(BasinHeuristic::none), angle = counts(BasinHeuristic::angle),
                              ratio = counts(BasinHeuristic::ratio);

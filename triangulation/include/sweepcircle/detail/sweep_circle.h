@@ -330,7 +330,8 @@ class SweepCircle {
   /// Basin removal (Figure 7) on `side` of the new site v: from v past its neighbour w down to
   /// the bottom (the local minimum of the radius) and up the far rim to its top; then the basin
   /// is filled bottom-up (fill_basin). The sites are numbered in sweep order, so a smaller index
-  /// is a smaller radius (as the sort saw it) and the walks compare indices, not radii.
+  /// is a smaller radius (as the sort saw it; the first triangle's three corners aside) and the
+  /// walks compare indices, not radii: a hint, as every radius here.
   void basin(std::uint32_t v, Side side) {
     if (c_.frontier.size < 5) return;
     const std::uint32_t w = step(step(v, side), side);
