@@ -306,6 +306,59 @@ TEST(ExactPaths, IntegerStageWindowEdges) {
   EXPECT_EQ(s, Oracle::compare_distance(a, b, c));
 }
 
+/// to_common_grid's two ways (a scaling by a power of two; the bits of each value): the same
+/// answer, and the same integers up to one power of two, at every scale -- the ends of the
+/// scaling's range of exponents (2^-963 and 2^Bits) included, with zeros, subnormals, integers.
+template <int Bits, int N>
+void expect_same_grid(const double (&v)[N], int i, int& accepted, int& rejected) {
+  namespace d = sc::detail;
+  std::int64_t scaled[N], bits[N];
+  const bool s = d::to_common_grid_by_scaling<Bits>(v, scaled), b = d::to_common_grid_by_bits<Bits>(v, bits);
+  ASSERT_EQ(s, b) << "case " << i << ", " << N << " values, " << Bits << " bits";
+  if (!s) return void(++rejected);
+  ++accepted;
+  int j = -1;  // scaled = bits * 2^j for one j >= 0 (the bit test's grid is the coarsest common one)
+  for (int k = 0; k < N; ++k) {
+    ASSERT_EQ(scaled[k] == 0, bits[k] == 0) << "case " << i;
+    if (bits[k] == 0) continue;
+    if (j < 0) j = __builtin_ctzll(static_cast<std::uint64_t>(scaled[k])) - __builtin_ctzll(static_cast<std::uint64_t>(bits[k]));
+    ASSERT_GE(j, 0) << "case " << i;
+    ASSERT_TRUE(static_cast<d::int128_t>(bits[k]) * (d::int128_t{1} << j) == static_cast<d::int128_t>(scaled[k]))
+        << "case " << i << " value " << k;
+  }
+}
+
+TEST(ExactPaths, CommonGridByScalingAcceptsWhatTheBitTestAccepts) {
+  Rng rng(41);
+  int accepted = 0, rejected = 0;
+  for (int i = 0; i < cases(40000); ++i) {
+    // Around a scale near one end of the scaling's range or anywhere, spreads of a few bits to
+    // the whole mantissa, some values rounded to coarser grids, some zeros and subnormals.
+    const int ends[] = {-1075, -963, -962, -900, 0, 52, 60, 61, 62, 63, 1000};
+    const int e = i % 3 == 0 ? std::uniform_int_distribution<int>(-1074, 1023)(rng)
+                             : ends[i % 11] + std::uniform_int_distribution<int>(-3, 3)(rng);
+    const int spread = std::uniform_int_distribution<int>(0, 12)(rng);
+    double v[8], six[6];
+    for (double& x : v) {
+      const int kind = std::uniform_int_distribution<int>(0, 9)(rng);
+      const double m = std::uniform_real_distribution<double>(-2, 2)(rng);
+      const int shift = std::uniform_int_distribution<int>(0, 60)(rng);
+      x = kind == 0   ? 0.0
+          : kind == 1 ? std::numeric_limits<double>::denorm_min() * double(shift + 1)
+          : kind < 5  ? std::ldexp(std::round(std::ldexp(m, 52 - shift)), e - 52 + shift)
+                      : std::ldexp(m, e - std::uniform_int_distribution<int>(0, spread)(rng));
+      if (!std::isfinite(x)) x = std::ldexp(m, 1000);
+    }
+    std::copy(v, v + 6, six);
+    expect_same_grid<61>(v, i, accepted, rejected);
+    expect_same_grid<62>(v, i, accepted, rejected);
+    expect_same_grid<62>(six, i, accepted, rejected);
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GT(accepted, 3000);
+  EXPECT_GT(rejected, 3000);
+}
+
 /// Stage A near overflow and underflow: small-integer simplices (exactly degenerate ones among
 /// them) scaled by 2^k, k across the whole range, one coordinate of a point sometimes pushed to a
 /// much larger or smaller exponent. insphere's cheap filter can see an infinite determinant with

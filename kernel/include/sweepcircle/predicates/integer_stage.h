@@ -37,13 +37,9 @@ namespace detail {
 __extension__ typedef __int128 int128_t;
 __extension__ typedef unsigned __int128 uint128_t;
 
-/// X[i] = v[i] / 2^E exactly, 2^E the largest power of two dividing every v[i], when every
-/// |X[i]| < 2^Bits; false otherwise (X unspecified). A double is M 2^e0 with an integer M
-/// (M < 2^53; e0 = field - 1075, or -1074 for subnormals): it is below 2^(e0 + 53) and a
-/// multiple of 2^(e0 + ctz(M)). So E = min(e0 + ctz M) and the test is max(e0 + 53) - E <= Bits.
-/// Integers and short mantissas (the classroom grid, integer input) pass whatever their spread.
+/// to_common_grid's test on the bits of each value (its comment), for any finite values.
 template <int Bits, int N>
-inline bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
+inline bool to_common_grid_by_bits(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
   static_assert(Bits >= 53 && Bits <= 62, "a 53-bit mantissa shifted into an int64");
   // Branch-free: zeros get low = +big and top = -big so that they bound nothing.
   constexpr int big = 1 << 20;
@@ -73,6 +69,54 @@ inline bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N]) noexcept 
     X[i] = static_cast<std::int64_t>((m ^ (0 - neg[i])) + neg[i]);  // conditional negation
   }
   return true;
+}
+
+/// to_common_grid by a scaling: with max |v[i]| in [2^(hi-1), 2^hi), the test is that every
+/// v[i] 2^(Bits-hi) is an integer (then below 2^Bits): one multiplication by a power of two
+/// (exact: no overflow, and no underflow as Bits >= hi) and a round trip through int64 per value.
+/// It accepts exactly what the bit test accepts (its max(e0 + 53) is hi), and its X is the bit
+/// test's times a power of two, so the signs are the same. Outside that range of hi (coordinates
+/// below about 2^-960 or from 2^Bits up) the bit test decides.
+template <int Bits, int N>
+inline bool to_common_grid_by_scaling(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
+  static_assert(Bits >= 53 && Bits <= 62, "a 53-bit mantissa shifted into an int64");
+  std::uint64_t top_bits = 0;  // the largest magnitude's (nonnegative doubles order as their bits)
+  for (int i = 0; i < N; ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v[i], sizeof bits);
+    bits &= 0x7fffffffffffffffULL;
+    top_bits = bits > top_bits ? bits : top_bits;
+  }
+  const int field = static_cast<int>(top_bits >> 52);  // largest = m 2^(field - 1023), m in [1, 2)
+  const int k = Bits + 1022 - field;                    // Bits - hi, hi = field - 1022
+  if (k < 0 || k > 1023) return to_common_grid_by_bits<Bits>(v, X);
+  const std::uint64_t scale_bits = static_cast<std::uint64_t>(k + 1023) << 52;
+  double scale;
+  std::memcpy(&scale, &scale_bits, sizeof scale);
+  bool integral = true;
+  for (int i = 0; i < N; ++i) {
+    const double y = v[i] * scale;
+    X[i] = static_cast<std::int64_t>(y);
+    integral &= static_cast<double>(X[i]) == y;
+  }
+  return integral;
+}
+
+/// X[i] = v[i] / 2^E exactly, 2^E the largest power of two dividing every v[i], when every
+/// |X[i]| < 2^Bits; false otherwise (X unspecified). A double is M 2^e0 with an integer M
+/// (M < 2^53; e0 = field - 1075, or -1074 for subnormals): it is below 2^(e0 + 53) and a
+/// multiple of 2^(e0 + ctz(M)). So E = min(e0 + ctz M) and the test is max(e0 + 53) - E <= Bits.
+/// Integers and short mantissas (the classroom grid, integer input) pass whatever their spread.
+/// (to_common_grid_by_bits; to_common_grid_by_scaling gives the same answer another way.)
+template <int Bits, int N>
+inline bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
+  // Measured (bench/kernel): scaling takes a quarter less time on orient2d's near-degenerate
+  // and degenerate calls (six values), and more on incircle's (eight) -- fewer instructions but
+  // a longer chain of dependent ones, which the caller waits for.
+  if constexpr (N <= 6)
+    return to_common_grid_by_scaling<Bits>(v, X);
+  else
+    return to_common_grid_by_bits<Bits>(v, X);
 }
 
 template <class T>

@@ -37,6 +37,24 @@ inline std::uint32_t prev(std::uint32_t e) { return Triangulation::prev(e); }
 namespace sweepcircle {
 namespace constrained_detail {
 
+/// Sorts the insertion order's entries (locality key << 32 | segment index, made in index order)
+/// as std::sort would: a stable radix sort on the key's two 16-bit halves, as the keys are
+/// below 2^32 (half-edge numbers). At a million segments std::sort took a third of the time
+/// spent beyond the triangulation.
+inline void sort_insertion_order(std::vector<std::uint64_t>& order) {
+  if (order.size() < 4096) return std::sort(order.begin(), order.end());
+  std::vector<std::uint64_t> scratch(order.size());
+  for (const int shift : {32, 48}) {
+    std::vector<std::uint32_t> start(std::size_t{1} << 16, 0);
+    for (const std::uint64_t k : order) ++start[(k >> shift) & 0xffff];
+    if (start[(order[0] >> shift) & 0xffff] == order.size()) continue;  // one digit: in order
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : start) sum += std::exchange(c, sum);
+    for (const std::uint64_t k : order) scratch[start[(k >> shift) & 0xffff]++] = k;
+    order.swap(scratch);
+  }
+}
+
 /// Whether c, known to be on the line through a and b (c != a), lies on the ray from a through b:
 /// exact, by comparing coordinates (the lexicographic order is monotone along a line).
 inline bool on_ray(const Point2& a, const Point2& b, const Point2& c) {
@@ -709,16 +727,19 @@ ConstrainedTriangulation triangulate_constrained(const Point2* points, std::size
       // Under split the given order is kept (the result depends on it).
       std::vector<std::uint64_t> order;
       detail::reserve_huge(order, m);
+      order.resize(m);
+      std::size_t count = 0;
       for (std::size_t s = 0; s < m; ++s) {
         const std::uint32_t a = r.vertex_of[segments[s].a], b = r.vertex_of[segments[s].b];
         if (a == b) continue;
         const std::uint64_t key = options.crossings == CrossingPolicy::reject
                                       ? std::min(mesh.locality_key(a), mesh.locality_key(b))
                                       : 0;
-        order.push_back(key << 32 | s);
+        order[count++] = key << 32 | s;
       }
+      order.resize(count);
       if (options.crossings == CrossingPolicy::reject) {
-        std::sort(order.begin(), order.end());
+        constrained_detail::sort_insertion_order(order);
       } else {
         // A segment over the same two ends as an earlier one is that segment (overlaps merge).
         // Under split it must not be inserted again: the earlier one's pieces bend at rounded
