@@ -64,6 +64,7 @@ inline bool on_ray(const Point2& a, const Point2& b, const Point2& c) {
 template <class Kernel>
 class ConstrainedMesh {
  public:
+  /// segment_of: one entry per half-edge, none or the segment already marked on it.
   ConstrainedMesh(const Kernel& kernel, bool canonical, CrossingPolicy policy, std::size_t added_limit,
                   std::vector<Point2>& points,
                   std::vector<std::uint32_t>& triangles, std::vector<std::uint32_t>& halfedges,
@@ -73,8 +74,7 @@ class ConstrainedMesh {
     policy_ = policy;
     input_count_ = static_cast<std::uint32_t>(points.size());
     added_limit_ = added_limit;
-    detail::reserve_huge(seg_, tri_.size());  // fresh megabytes: first-touch faults in 2 MiB pages
-    seg_.assign(tri_.size(), none);
+    if (seg_.size() != tri_.size()) throw std::logic_error("ConstrainedMesh: segment_of needs one entry per half-edge");
     out_edge_.assign(p_.size(), none);
     for (std::uint32_t e = 0; e < tri_.size(); ++e) out_edge_[tri_[e]] = e;
   }
@@ -687,6 +687,53 @@ class ConstrainedMesh {
   std::uint32_t input_count_ = 0;  // vertices below this are input points (never snapped to)
 };
 
+/// Constrains every segment that is already an edge of the triangulation -- outlines, the
+/// boundaries of meshes: most segments of most inputs -- in one pass over the edges, the
+/// segments listed by their smaller end; vertex numbers only, no predicate. The same marks as
+/// ConstrainedMesh::insert would make (each edge gets the least index of the segments on it),
+/// without a walk around each segment's end or a sort of the segments. Returns the segments
+/// left to insert (ends distinct, not an edge), in index order.
+inline std::vector<std::uint32_t> mark_segments_on_edges(const std::vector<std::uint32_t>& tri,
+                                                         const std::vector<std::uint32_t>& he,
+                                                         std::vector<std::uint32_t>& seg,
+                                                         const std::vector<std::uint32_t>& vertex_of,
+                                                         const Segment* segments, std::size_t m,
+                                                         std::size_t vertex_count) {
+  // first[v] .. first[v + 1]: the (larger end, index) of the segments whose smaller end is v.
+  std::vector<std::uint32_t> first(vertex_count + 2, 0);
+  for (std::size_t s = 0; s < m; ++s) {
+    const std::uint32_t a = vertex_of[segments[s].a], b = vertex_of[segments[s].b];
+    if (a != b) ++first[std::min(a, b) + 2];
+  }
+  for (std::size_t v = 2; v < first.size(); ++v) first[v] += first[v - 1];
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ends(first.back());
+  for (std::uint32_t s = 0; s < m; ++s) {
+    const std::uint32_t a = vertex_of[segments[s].a], b = vertex_of[segments[s].b];
+    if (a != b) ends[first[std::min(a, b) + 1]++] = {std::max(a, b), s};
+  }
+  // Now first[v + 1] is where v's list ends and first[v] where it starts.
+  std::vector<unsigned char> on_edge(m, 0);
+  for (std::uint32_t e = 0; e < tri.size(); ++e) {
+    const std::uint32_t twin = he[e];
+    if (twin != none && twin < e) continue;  // each edge once
+    const std::uint32_t u = tri[e], w = tri[next(e)];
+    const std::uint32_t lo = std::min(u, w), hi = std::max(u, w);
+    std::uint32_t least = none;
+    for (std::uint32_t k = first[lo]; k < first[lo + 1]; ++k) {
+      if (ends[k].first != hi) continue;
+      least = std::min(least, ends[k].second);
+      on_edge[ends[k].second] = 1;
+    }
+    if (least == none) continue;
+    seg[e] = std::min(seg[e], least);
+    if (twin != none) seg[twin] = seg[e];
+  }
+  std::vector<std::uint32_t> left;
+  for (std::uint32_t s = 0; s < m; ++s)
+    if (!on_edge[s] && vertex_of[segments[s].a] != vertex_of[segments[s].b]) left.push_back(s);
+  return left;
+}
+
 }  // namespace constrained_detail
 
 /// The constrained Delaunay triangulation of points[0..n) and segments[0..m) (see constrained.h).
@@ -712,33 +759,40 @@ ConstrainedTriangulation triangulate_constrained(const Point2* points, std::size
   r.hull = std::move(t.hull);
   r.vertex_of = std::move(t.vertex_of);
   r.stats = std::move(t.stats);
-  {
-    // Splits add at most one vertex per pair of crossing segments in exact arithmetic; the
-    // limit only stops a cascade of rounding-induced crossings that would not settle.
-    const std::size_t limit = n + 8 * (m + 1) * (m < 65536 ? m + 1 : 65536) + 1024;
-    constrained_detail::ConstrainedMesh<Kernel> mesh(kernel, options.delaunay.canonical, options.crossings, limit,
-                                                     r.vertices, r.triangles,
-                                                     r.halfedges, r.segment_of);
-    // With no triangles (fewer than three distinct points, or all collinear) every segment lies
-    // on the line, between hull points: nothing to insert.
-    if (!r.triangles.empty()) {
-      // Under reject the result does not depend on the order (it is canonical), so segments go
-      // in an order near the sweep's, from their end met first: the walks then stay in cache.
-      // Under split the given order is kept (the result depends on it).
+  detail::reserve_huge(r.segment_of, r.triangles.size());  // fresh megabytes: faults in 2 MiB pages
+  r.segment_of.assign(r.triangles.size(), Triangulation::none);
+  // With no triangles (fewer than three distinct points, or all collinear) every segment lies on
+  // the line, between hull points: nothing to insert.
+  if (!r.triangles.empty()) {
+    // Under reject the result does not depend on the order (it is canonical): the segments that
+    // are edges already are marked in one pass, and the others go in an order near the sweep's,
+    // from their end met first, so the walks stay in cache. Under split every segment goes in
+    // the given order (the result depends on it).
+    const bool reject = options.crossings == CrossingPolicy::reject;
+    std::vector<std::uint32_t> left;
+    if (reject)
+      left = constrained_detail::mark_segments_on_edges(r.triangles, r.halfedges, r.segment_of, r.vertex_of,
+                                                        segments, m, r.vertices.size());
+    if (!reject || !left.empty()) {
+      // Splits add at most one vertex per pair of crossing segments in exact arithmetic; the
+      // limit only stops a cascade of rounding-induced crossings that would not settle.
+      const std::size_t limit = n + 8 * (m + 1) * (m < 65536 ? m + 1 : 65536) + 1024;
+      constrained_detail::ConstrainedMesh<Kernel> mesh(kernel, options.delaunay.canonical, options.crossings, limit,
+                                                       r.vertices, r.triangles, r.halfedges, r.segment_of);
+      const std::size_t listed = reject ? left.size() : m;
       std::vector<std::uint64_t> order;
-      detail::reserve_huge(order, m);
-      order.resize(m);
+      detail::reserve_huge(order, listed);
+      order.resize(listed);
       std::size_t count = 0;
-      for (std::size_t s = 0; s < m; ++s) {
+      for (std::size_t k = 0; k < listed; ++k) {
+        const std::size_t s = reject ? left[k] : k;
         const std::uint32_t a = r.vertex_of[segments[s].a], b = r.vertex_of[segments[s].b];
         if (a == b) continue;
-        const std::uint64_t key = options.crossings == CrossingPolicy::reject
-                                      ? std::min(mesh.locality_key(a), mesh.locality_key(b))
-                                      : 0;
+        const std::uint64_t key = reject ? std::min(mesh.locality_key(a), mesh.locality_key(b)) : 0;
         order[count++] = key << 32 | s;
       }
       order.resize(count);
-      if (options.crossings == CrossingPolicy::reject) {
+      if (reject) {
         constrained_detail::sort_insertion_order(order);
       } else {
         // A segment over the same two ends as an earlier one is that segment (overlaps merge).

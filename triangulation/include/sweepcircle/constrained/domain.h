@@ -153,6 +153,14 @@ void flood(const std::vector<std::uint32_t>& he, const std::vector<std::uint32_t
   }
 }
 
+/// The number of one bits (SWAR: the baseline x86-64 has no popcnt instruction).
+inline std::uint32_t popcount64(std::uint64_t x) noexcept {
+  x = x - ((x >> 1) & 0x5555555555555555ULL);
+  x = (x & 0x3333333333333333ULL) + ((x >> 2) & 0x3333333333333333ULL);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fULL;
+  return static_cast<std::uint32_t>((x * 0x0101010101010101ULL) >> 56);
+}
+
 /// Eats the triangles outside the domain and tags regions, compacting the arrays.
 template <class Kernel>
 void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const ConstrainedOptions& options) {
@@ -206,22 +214,34 @@ void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const Const
       if (at[k] != none) flood(he, seg, at[k], r.region, k, stack);
   }
 
-  // Compact: renumber the kept triangles, drop links to eaten ones.
-  detail::huge_vector<std::uint32_t> new_id(T, none);
-  std::uint32_t kept = 0;
+  // Compact: renumber the kept triangles, drop links to eaten ones. The new number of a kept
+  // triangle is the count of kept ones before it, read from a bit set of the kept triangles
+  // and a count per word of it: a fifth of a megabyte per million triangles, in cache, where
+  // an array of new numbers would be read at random (and faulted in fresh).
+  const std::size_t words = (T + 63) / 64;
+  std::vector<std::uint64_t> kept_bits(words, 0);
+  std::vector<std::uint32_t> kept_before(words + 1, 0);
   for (std::size_t t = 0; t < T; ++t)
-    if (!eaten[t]) new_id[t] = kept++;
+    if (!eaten[t]) kept_bits[t / 64] |= std::uint64_t{1} << (t % 64);
+  for (std::size_t w = 0; w < words; ++w)
+    kept_before[w + 1] = kept_before[w] + popcount64(kept_bits[w]);
+  const std::uint32_t kept = kept_before[words];
   if (kept == T) return;
-  for (std::size_t t = 0; t < T; ++t) {
-    const std::uint32_t u = new_id[t];
-    if (u == none) continue;
+  const auto is_kept = [&](std::uint32_t t) { return (kept_bits[t / 64] >> (t % 64) & 1) != 0; };
+  const auto new_id = [&](std::uint32_t t) {
+    return kept_before[t / 64] + popcount64(kept_bits[t / 64] & ((std::uint64_t{1} << (t % 64)) - 1));
+  };
+  std::uint32_t u = 0;
+  for (std::uint32_t t = 0; t < T; ++t) {
+    if (!is_kept(t)) continue;
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t o = r.halfedges[3 * t + k];
       r.triangles[3 * u + k] = r.triangles[3 * t + k];
       r.segment_of[3 * u + k] = r.segment_of[3 * t + k];
-      r.halfedges[3 * u + k] = o == none || new_id[o / 3] == none ? none : 3 * new_id[o / 3] + o % 3;
+      r.halfedges[3 * u + k] = o == none || !is_kept(o / 3) ? none : 3 * new_id(o / 3) + o % 3;
     }
     r.region[u] = r.region[t];
+    ++u;
   }
   r.triangles.resize(3 * kept);
   r.halfedges.resize(3 * kept);
