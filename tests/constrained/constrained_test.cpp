@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -55,6 +56,57 @@ TEST(Constrained, LongSegmentThroughManyTriangles) {
   const auto r = checked_cdt(p, {{0, 1}}, failure);
   ASSERT_EQ(failure, "") << failure;
   EXPECT_TRUE(has_edge(r, 0, 1, 0));
+}
+
+// Under reject the segments that are edges already are marked in one pass over the edges; under
+// split every segment is inserted by the walk. Without crossings the two must give the same
+// arrays, marks included (the least index of the segments on an edge): on a grid (duplicate
+// points, collinear runs) with segments that are Delaunay edges of a subset, some repeated,
+// some reversed, some of zero length, some through other vertices, some overlapping.
+TEST(Constrained, EdgesMarkedInOnePassAsTheWalkMarksThem) {
+  std::mt19937_64 rng(12);
+  for (int round = 0; round < 20; ++round) {
+    std::vector<Point2> p;
+    std::uniform_int_distribution<int> cell(0, 12);
+    for (int i = 0; i < 300; ++i) p.push_back({double(cell(rng)), double(cell(rng))});
+    const std::vector<Point2> sub(p.begin(), p.begin() + 120);
+    const sweepcircle::Triangulation t = sweepcircle::triangulate(sub.data(), sub.size());
+    std::vector<Segment> s;
+    for (std::uint32_t e = 0; e < t.halfedges.size(); ++e) {
+      if (t.halfedges[e] != sweepcircle::Triangulation::none && t.halfedges[e] < e) continue;
+      if (rng() % 3 != 0) continue;
+      Segment g{t.triangles[e], t.triangles[sweepcircle::Triangulation::next(e)]};
+      if (rng() % 2) std::swap(g.a, g.b);
+      s.push_back(g);
+      if (rng() % 5 == 0) s.push_back({g.b, g.a});
+    }
+    s.push_back({7, 7});
+    s.push_back({static_cast<std::uint32_t>(round), static_cast<std::uint32_t>(round)});
+    std::shuffle(s.begin(), s.end(), rng);
+    ConstrainedOptions reject, split;
+    split.crossings = sweepcircle::CrossingPolicy::split;
+    std::string failure;
+    const auto a = checked_cdt(p, s, failure, reject);
+    ASSERT_EQ(failure, "") << "round " << round;
+    const auto b = checked_cdt(p, s, failure, split);
+    ASSERT_EQ(failure, "") << "round " << round;
+    ASSERT_EQ(a.vertices.size(), p.size()) << "round " << round;  // no crossings: nothing added
+    EXPECT_EQ(sweepcircle_test::triangles_of(a), sweepcircle_test::triangles_of(b)) << "round " << round;
+    // The marks: per undirected edge, the segment on it.
+    const auto marks = [](const ConstrainedTriangulation& r) {
+      std::vector<std::array<std::uint32_t, 3>> m;
+      for (std::uint32_t e = 0; e < r.triangles.size(); ++e) {
+        const std::uint32_t u = r.triangles[e], w = r.triangles[ConstrainedTriangulation::next(e)];
+        m.push_back({std::min(u, w), std::max(u, w), r.segment_of[e]});
+      }
+      std::sort(m.begin(), m.end());
+      return m;
+    };
+    EXPECT_EQ(marks(a), marks(b)) << "round " << round;
+    std::size_t marked = 0;
+    for (const std::uint32_t g : a.segment_of) marked += g != ConstrainedTriangulation::none;
+    EXPECT_GT(marked, s.size() / 2) << "round " << round;
+  }
 }
 
 // Points on a segment's interior split it; the pieces carry the segment's index.
