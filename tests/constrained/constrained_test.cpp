@@ -168,6 +168,21 @@ TEST(Constrained, SegmentNamingMissingPointIsRejected) {
 
 // Every segment error is a SegmentError naming the segments (and the point) by number, with the
 // reason apart, so a caller can number them its own way; a point's error is not one.
+// More segments than 32-bit indices can name: a clear error before any segment is read (the
+// pointer here holds one segment; m claims 2^32).
+TEST(Constrained, MoreSegmentsThanIndicesCanNameIsRejected) {
+  const std::vector<Point2> p = {{0, 0}, {1, 0}, {0, 1}};
+  const Segment one{0, 1};
+  const std::size_t m = std::size_t{1} << 32;
+  try {
+    (void)sweepcircle::triangulate_constrained(p.data(), p.size(), &one, m);
+    FAIL() << "no error";
+  } catch (const sweepcircle::SegmentError& e) {
+    EXPECT_NE(std::string(e.what()).find("4294967296 segments"), std::string::npos) << e.what();
+    EXPECT_EQ(e.problem(), "too many segments");
+  }
+}
+
 TEST(Constrained, SegmentErrorsNameTheSegmentsAndPointApart) {
   const std::vector<Point2> p = {{0, 0}, {1, 1}, {0, 1}, {1, 0}};
   const std::vector<Segment> cross = {{0, 1}, {2, 3}};

@@ -743,6 +743,13 @@ ConstrainedTriangulation triangulate_constrained(const Point2* points, std::size
                                                  const ConstrainedOptions& options, Kernel& kernel) {
   static_assert(is_triangulation_kernel_v<Kernel>,
                 "triangulate_constrained: Kernel must provide orient2d and incircle (see kernel_concept.h)");
+  // segment_of holds 32-bit segment indices, none = 2^32 - 1 (and the insertion order packs an
+  // index into 32 bits): more segments could not be named.
+  constexpr std::size_t max_segments = Triangulation::none;
+  if (m > max_segments)
+    throw SegmentError("triangulate_constrained: " + std::to_string(m) + " segments, more than the " +
+                           std::to_string(max_segments) + " that 32-bit segment indices can name",
+                       SegmentError::none, SegmentError::none, "too many segments");
   for (std::size_t s = 0; s < m; ++s) {
     if (segments[s].a >= n || segments[s].b >= n) {
       throw SegmentError("segment " + std::to_string(s) + " (" + std::to_string(segments[s].a) + ", " +
