@@ -12,7 +12,8 @@ jobs=${JOBS:-$(nproc)}
 cmake -S . -B "$build" >/dev/null  # re-run: finds a CGAL installed since the last configure
 targets=()
 known=$(cmake --build "$build" --target help)  # read whole: grep -q would break the pipe
-for t in sweepcircle_paper sweepcircle_bench_triangulation sweepcircle_bench_outlines sweepcircle_bench_verify; do
+for t in sweepcircle_paper sweepcircle_bench_triangulation sweepcircle_bench_outlines sweepcircle_bench_verify \
+         sweepcircle_bench_constrained sweepcircle_bench_refinement; do
   if grep -qx "\.\.\. $t" <<<"$known"; then targets+=("$t"); fi
 done
 if [ "${#targets[@]}" -eq 0 ]; then
@@ -40,5 +41,16 @@ if configured sweepcircle_bench_outlines; then
 fi
 if configured sweepcircle_bench_verify; then
   "$build/bench/verify/sweepcircle_bench_verify" --quick
+fi
+if configured sweepcircle_bench_constrained; then
+  # Each input family at 20k points (every segment on an edge for contours and plate, walks for
+  # the map, splits for crossings), checked by verify_constrained (exit 3 when it fails).
+  for input in map contours plate; do
+    "$build/bench/constrained/sweepcircle_bench_constrained" --input "$input" -n 2e4 -m 2e4 --reps 1 --verify >/dev/null
+  done
+  "$build/bench/constrained/sweepcircle_bench_constrained" --input crossings -n 600 -m 200 --reps 1 --verify >/dev/null
+fi
+if configured sweepcircle_bench_refinement; then
+  "$build/bench/refinement/sweepcircle_bench_refinement" --quick >/dev/null
 fi
 echo "bench/ci.sh: quick benchmarks passed"
