@@ -710,20 +710,24 @@ inline std::vector<std::uint32_t> mark_segments_on_edges(const std::vector<std::
     const std::uint32_t a = vertex_of[segments[s].a], b = vertex_of[segments[s].b];
     if (a != b) ends[first[std::min(a, b) + 1]++] = {std::max(a, b), static_cast<std::uint32_t>(s)};
   }
-  // Now first[v + 1] is where v's list ends and first[v] where it starts.
+  // Now first[v + 1] is where v's list ends and first[v] where it starts. Each list sorted (by
+  // larger end, then index): an edge is found by a binary search, so a vertex that ends many
+  // segments (a star: a centre joined to every point of a ring) costs O(log) per edge, not the
+  // length of its list for each edge around it.
+  for (std::size_t v = 0; v < vertex_count; ++v)
+    if (first[v + 1] - first[v] > 1) std::sort(ends.begin() + first[v], ends.begin() + first[v + 1]);
   std::vector<unsigned char> on_edge(m, 0);
   for (std::uint32_t e = 0; e < tri.size(); ++e) {
     const std::uint32_t twin = he[e];
     if (twin != none && twin < e) continue;  // each edge once
     const std::uint32_t u = tri[e], w = tri[next(e)];
     const std::uint32_t lo = std::min(u, w), hi = std::max(u, w);
-    std::uint32_t least = none;
-    for (std::uint32_t k = first[lo]; k < first[lo + 1]; ++k) {
-      if (ends[k].first != hi) continue;
-      least = std::min(least, ends[k].second);
-      on_edge[ends[k].second] = 1;
-    }
-    if (least == none) continue;
+    const auto begin = ends.begin() + first[lo], end = ends.begin() + first[lo + 1];
+    auto k = end - begin > 8 ? std::lower_bound(begin, end, std::make_pair(hi, std::uint32_t{0})) : begin;
+    while (k != end && k->first < hi) ++k;
+    if (k == end || k->first != hi) continue;
+    const std::uint32_t least = k->second;  // the least index on the edge: the first of its run
+    for (; k != end && k->first == hi; ++k) on_edge[k->second] = 1;
     seg[e] = std::min(seg[e], least);
     if (twin != none) seg[twin] = seg[e];
   }
