@@ -699,13 +699,13 @@ inline std::vector<std::uint32_t> mark_segments_on_edges(const std::vector<std::
                                                          const Segment* segments, std::size_t m,
                                                          std::size_t vertex_count) {
   // first[v] .. first[v + 1]: the (larger end, index) of the segments whose smaller end is v.
-  std::vector<std::uint32_t> first(vertex_count + 2, 0);
+  detail::huge_vector<std::uint32_t> first(vertex_count + 2, 0);
   for (std::size_t s = 0; s < m; ++s) {
     const std::uint32_t a = vertex_of[segments[s].a], b = vertex_of[segments[s].b];
     if (a != b) ++first[std::min(a, b) + 2];
   }
   for (std::size_t v = 2; v < first.size(); ++v) first[v] += first[v - 1];
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> ends(first.back());
+  detail::huge_vector<std::pair<std::uint32_t, std::uint32_t>> ends(first.back());
   for (std::size_t s = 0; s < m; ++s) {
     const std::uint32_t a = vertex_of[segments[s].a], b = vertex_of[segments[s].b];
     if (a != b) ends[first[std::min(a, b) + 1]++] = {std::max(a, b), static_cast<std::uint32_t>(s)};
@@ -716,7 +716,7 @@ inline std::vector<std::uint32_t> mark_segments_on_edges(const std::vector<std::
   // length of its list for each edge around it.
   for (std::size_t v = 0; v < vertex_count; ++v)
     if (first[v + 1] - first[v] > 1) std::sort(ends.begin() + first[v], ends.begin() + first[v + 1]);
-  std::vector<unsigned char> on_edge(m, 0);
+  detail::huge_vector<unsigned char> on_edge(m, 0);
   for (std::uint32_t e = 0; e < tri.size(); ++e) {
     const std::uint32_t twin = he[e];
     if (twin != none && twin < e) continue;  // each edge once
@@ -763,14 +763,14 @@ ConstrainedTriangulation triangulate_constrained(const Point2* points, std::size
   }
   Triangulation t = triangulate(points, n, options.delaunay, kernel);
   ConstrainedTriangulation r;
-  detail::reserve_huge(r.vertices, n);  // after the sweep, so its peak memory is not raised
+  detail::reserve_huge_to_write(r.vertices, n);  // after the sweep, so its peak memory is not raised
   r.vertices.assign(points, points + n);
   r.triangles = std::move(t.triangles);
   r.halfedges = std::move(t.halfedges);
   r.hull = std::move(t.hull);
   r.vertex_of = std::move(t.vertex_of);
   r.stats = std::move(t.stats);
-  detail::reserve_huge(r.segment_of, r.triangles.size());  // fresh megabytes: faults in 2 MiB pages
+  detail::reserve_huge_to_write(r.segment_of, r.triangles.size());
   r.segment_of.assign(r.triangles.size(), Triangulation::none);
   // With no triangles (fewer than three distinct points, or all collinear) every segment lies on
   // the line, between hull points: nothing to insert.
@@ -792,7 +792,7 @@ ConstrainedTriangulation triangulate_constrained(const Point2* points, std::size
                                                        r.vertices, r.triangles, r.halfedges, r.segment_of);
       const std::size_t listed = reject ? left.size() : m;
       std::vector<std::uint64_t> order;
-      detail::reserve_huge(order, listed);
+      detail::reserve_huge_to_write(order, listed);
       order.resize(listed);
       std::size_t count = 0;
       for (std::size_t k = 0; k < listed; ++k) {

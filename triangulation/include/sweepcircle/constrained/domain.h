@@ -135,9 +135,9 @@ std::vector<std::uint32_t> locate_seeds(const Kernel& kernel, const std::vector<
 
 /// Flood fill from triangle t across unconstrained edges, setting mark[] = value on every
 /// triangle reached whose mark is not already `value`.
-template <class Mark>
+template <class Mark, class Marks>
 void flood(const std::vector<std::uint32_t>& he, const std::vector<std::uint32_t>& seg, std::uint32_t t,
-           std::vector<Mark>& mark, Mark value, std::vector<std::uint32_t>& stack) {
+           Marks& mark, Mark value, std::vector<std::uint32_t>& stack) {
   if (mark[t] == value) return;
   mark[t] = value;
   stack.assign(1, t);
@@ -167,7 +167,7 @@ void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const Const
   const std::vector<std::uint32_t>& he = r.halfedges;
   const std::vector<std::uint32_t>& seg = r.segment_of;
   const std::size_t T = r.triangles.size() / 3;
-  std::vector<unsigned char> eaten(T, 0);
+  detail::huge_vector<unsigned char> eaten(T, 0);
   std::vector<std::uint32_t> stack;
   if (options.domain == DomainRule::remove_exterior) {
     for (std::uint32_t e = 0; e < 3 * T; ++e)
@@ -203,7 +203,7 @@ void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const Const
   for (std::uint32_t t : locate_seeds(kernel, r.vertices, r.triangles, he, options.holes))
     if (t != none) flood(he, seg, t, eaten, static_cast<unsigned char>(1), stack);
 
-  detail::reserve_huge(r.region, T);
+  detail::reserve_huge_to_write(r.region, T);
   r.region.assign(T, none);
   {
     std::vector<Point2> seeds;

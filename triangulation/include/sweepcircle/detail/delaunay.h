@@ -91,7 +91,7 @@ class Delaunay {
   void write_output(const SweepOrder& order, Triangulation& out) {
     c_.pts = huge_vector<Point2>();
     // vertex_of is made last, when the sweep's arrays are freed (a lower memory peak).
-    reserve_huge(out.vertex_of, n_);
+    reserve_huge_to_write(out.vertex_of, n_);
     out.vertex_of.resize(n_);
     for (std::size_t i = 0; i < n_; ++i) out.vertex_of[i] = static_cast<std::uint32_t>(i);
     for (const auto& d : order.duplicates) out.vertex_of[d.first] = d.second;

@@ -5,9 +5,14 @@
 // Why: a first-touch fault of a 4 KiB page costs microseconds, so the few hundred megabytes a
 // million-point triangulation writes would fault tens of thousands of times; with THP in
 // `madvise` mode, advising the page-aligned interior of the fresh buffer lets the kernel back it
-// with 2 MiB pages (a few hundred faults). Only a hint: elsewhere it does nothing.
+// with 2 MiB pages (a few hundred faults). Only a hint: elsewhere it does nothing. Under a
+// hypervisor a fault costs more (8.6 us per 4 KiB page on the project's machine: 2.1 ms per MiB
+// written fresh, 0.07 with huge pages), so what huge pages cannot cover -- the unaligned head and
+// tail of a std::vector's block -- is mapped in one call (MADV_POPULATE_WRITE, Linux 5.14) when
+// the caller is about to write it (reserve_huge_to_write): 0.06 ms per MiB.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -17,10 +22,33 @@
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace sweepcircle {
 namespace detail {
+
+/// Maps the whole pages inside [p, p + bytes) now, writable, in one system call instead of a
+/// fault per page. Only for memory about to be written (it becomes resident); a hint: nothing
+/// on kernels before 5.14 or outside Linux.
+inline void populate_pages(void* p, std::size_t bytes) noexcept {
+#if defined(__linux__)
+#ifndef MADV_POPULATE_WRITE
+  constexpr int MADV_POPULATE_WRITE = 23;  // <linux/mman.h>, Linux 5.14; older headers lack it
+#endif
+  static const std::uintptr_t page = [] {
+    const long size = sysconf(_SC_PAGESIZE);
+    return size > 0 ? static_cast<std::uintptr_t>(size) : std::uintptr_t{4096};
+  }();
+  const auto begin = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t first = (begin + page - 1) & ~(page - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(page - 1);
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_POPULATE_WRITE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
 
 template <class T>
 void reserve_huge(std::vector<T>& v, std::size_t n) {
@@ -36,10 +64,39 @@ void reserve_huge(std::vector<T>& v, std::size_t n) {
 #endif
 }
 
+/// reserve_huge for a vector whose first n elements are about to be written (a resize, an
+/// assign, a fill to n): the head and tail of the block that huge pages leave out are mapped
+/// at once (populate_pages) instead of faulting page by page; a block too small for huge pages
+/// is mapped whole. Not for a reservation that may stay unused.
+template <class T>
+void reserve_huge_to_write(std::vector<T>& v, std::size_t n) {
+  reserve_huge(v, n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
+  const std::size_t bytes = n * sizeof(T), size = v.size() * sizeof(T);  // [0, size) is mapped
+  if (bytes <= size || bytes < (std::size_t{1} << 16)) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t from = begin + size, to = begin + bytes;
+  const auto populate = [](std::uintptr_t a, std::uintptr_t b) {
+    if (b > a) populate_pages(reinterpret_cast<void*>(a), b - a);
+  };
+  // reserve_huge advised [first, last) when the block has 8 MiB or more (as computed there).
+  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1);
+  const std::uintptr_t last = (begin + v.capacity() * sizeof(T)) & ~(huge - 1);
+  if (v.capacity() * sizeof(T) >= 4 * huge && last > first) {
+    populate(from, std::min(first, to));
+    populate(std::max(last, from), to);
+  } else {
+    populate(from, to);
+  }
+#endif
+}
+
 /// An allocator for the sweep's internal arrays. On Linux, blocks of 256 KiB or more are mapped
 /// directly (so they go back to the system when freed, and leave no heap fragments), aligned to
 /// 2 MiB and advised for huge pages, so no 4 KiB fault is taken at their head: a block under
-/// 2 MiB becomes one huge page, a larger one is advised up to its last whole 2 MiB (its tail
+/// 2 MiB becomes one huge page, a larger one is advised whole when rounding it up to 2 MiB
+/// wastes at most an eighth of it, else up to its last whole 2 MiB (its tail
 /// stays in small pages, so no memory is wasted where the peak matters). Elsewhere: std::allocator.
 template <class T>
 struct HugePageAllocator {
@@ -65,7 +122,10 @@ struct HugePageAllocator {
       const std::uintptr_t end = begin + rounded + huge;
       if (end > aligned + rounded) munmap(reinterpret_cast<void*>(aligned + rounded), end - (aligned + rounded));
       void* p = reinterpret_cast<void*>(aligned);
-      madvise(p, bytes < huge ? huge : bytes & ~(huge - 1), MADV_HUGEPAGE);
+      // The tail past the last whole 2 MiB goes in a huge page too when that wastes at most an
+      // eighth of the block: faulted in small pages it would cost up to 4 ms under a hypervisor.
+      const std::size_t advised = bytes < huge || rounded - bytes <= bytes / 8 ? rounded : bytes & ~(huge - 1);
+      madvise(p, advised, MADV_HUGEPAGE);
       return static_cast<T*>(p);
     }
 #endif
