@@ -21,3 +21,5 @@ sweepcircle_add_test(guarantee_test SOURCES guarantee_test.cpp
   LIBS sweepcircle::triangulation sweepcircle_point_sets)
 sweepcircle_add_test(kernel_archetype_test SOURCES kernel_archetype_test.cpp
   LIBS sweepcircle::triangulation sweepcircle_point_sets)
+sweepcircle_add_test(huge_pages_test SOURCES huge_pages_test.cpp
+  LIBS sweepcircle::triangulation)
