@@ -4,7 +4,7 @@
 // then insert_constraints, its fastest path) and, when built with SWEEPCIRCLE_CDT_INCLUDE_DIR,
 // artem-ogre/CDT's Triangulation<double> (insertVertices, insertEdges, then eraseSuperTriangle
 // or eraseOuterTrianglesAndHoles) on the same input, in one process. CPU seconds, median of
-// --reps runs (each rep runs every library once, in turn, on the same input).
+// --reps runs (each rep runs ours and CGAL once, in turn, on the same input; then CDT's reps).
 //
 //   sweepcircle_bench_constrained [--input map|contours|plate|crossings] [-n POINTS] [-m SEGMENTS]
 //                                 [--seed S] [--reps R] [--no-cgal] [--no-cdt]
@@ -368,8 +368,33 @@ int main(int argc, char** argv) {
 #endif
       }
     }
+#ifdef SWEEPCIRCLE_HAVE_CGAL
+    if (cgal) {
+      const double base = begin_peak();
+      const double t0 = cpu_seconds();
+      Cdt dt;
+      dt.insert_constraints(cgal_pts.begin(), cgal_pts.end(), cgal_idx.begin(), cgal_idx.end());
+      t_cgal.push_back(cpu_seconds() - t0);
+      cgal_faces = static_cast<std::size_t>(dt.number_of_faces());
+      if (rep == 0) {
+        b_cgal = peak_bytes_per_point(base, np);
+        appendf(detail, "CGAL: %zu faces, %zu vertices, %.0f bytes/point during the call\n", cgal_faces,
+                static_cast<std::size_t>(dt.number_of_vertices()), b_cgal);
+      }
+      std::printf(", CGAL %.3f s", t_cgal.back());
+    }
+#endif
+    std::printf("\n%s", detail.c_str());
+  }
 #ifdef SWEEPCIRCLE_HAVE_ARTEM_CDT
-    if (cdt) {
+  // CDT's repetitions come after all of ours and CGAL's: its allocator leaves pages resident
+  // that malloc_trim does not hand back, and CGAL's allocations then fault less (plate 1e6/1e6:
+  // 41,000 faults and 0.22 s of system time in CGAL's call without CDT before it, 20,000 and
+  // 0.09 s after two of CDT's), so CGAL's time would depend on whether CDT ran.
+  for (int rep = 0; cdt && rep < reps; ++rep) {
+    std::printf("CDT rep %d:", rep);
+    std::string detail;
+    {
       const auto strategy = cdt_intersections == "dontcheck" ? CDT::IntersectingConstraintEdges::DontCheck
                                                              : CDT::IntersectingConstraintEdges::NotAllowed;
       const double base = begin_peak();
@@ -391,7 +416,7 @@ int main(int argc, char** argv) {
         t_cdt_edges.push_back(t2 - t1);
         const double during = peak_bytes_per_point(base, np);
         cdt_triangles = c.triangles.size();
-        std::printf(", CDT %.3f s (insertVertices %.3f, insertEdges %.3f, erase %.3f)", t_cdt.back(), t1 - t0,
+        std::printf(" CDT %.3f s (insertVertices %.3f, insertEdges %.3f, erase %.3f)", t_cdt.back(), t1 - t0,
                     t2 - t1, t_cdt.back() - (t2 - t0));
         if (rep == 0) {
           b_cdt = during;
@@ -426,25 +451,9 @@ int main(int argc, char** argv) {
         status = 4;
       }
     }
-#endif
-#ifdef SWEEPCIRCLE_HAVE_CGAL
-    if (cgal) {
-      const double base = begin_peak();
-      const double t0 = cpu_seconds();
-      Cdt dt;
-      dt.insert_constraints(cgal_pts.begin(), cgal_pts.end(), cgal_idx.begin(), cgal_idx.end());
-      t_cgal.push_back(cpu_seconds() - t0);
-      cgal_faces = static_cast<std::size_t>(dt.number_of_faces());
-      if (rep == 0) {
-        b_cgal = peak_bytes_per_point(base, np);
-        appendf(detail, "CGAL: %zu faces, %zu vertices, %.0f bytes/point during the call\n", cgal_faces,
-                static_cast<std::size_t>(dt.number_of_vertices()), b_cgal);
-      }
-      std::printf(", CGAL %.3f s", t_cgal.back());
-    }
-#endif
     std::printf("\n%s", detail.c_str());
   }
+#endif
 
   const double mo = median(t_ours);
   std::printf("sweepcircle: %.3f s median of %d (triangulate alone %.3f s), %zu triangles\n", mo, reps,
