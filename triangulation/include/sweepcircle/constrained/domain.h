@@ -203,9 +203,12 @@ void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const Const
   for (std::uint32_t t : locate_seeds(kernel, r.vertices, r.triangles, he, options.holes))
     if (t != none) flood(he, seg, t, eaten, static_cast<unsigned char>(1), stack);
 
-  detail::reserve_huge_to_write(r.region, T);
-  r.region.assign(T, none);
-  {
+  // Without region seeds every region is none: written once, after the compaction, at the kept
+  // size (at 1M points on a plate with holes, half the triangles go: 8 MB written for 4).
+  const bool tagged = !options.regions.empty();
+  if (tagged) {
+    detail::reserve_huge_to_write(r.region, T);
+    r.region.assign(T, none);
     std::vector<Point2> seeds;
     for (const RegionSeed& s : options.regions) seeds.push_back(s.point);
     const std::vector<std::uint32_t> at = locate_seeds(kernel, r.vertices, r.triangles, he, seeds);
@@ -226,7 +229,12 @@ void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const Const
   for (std::size_t w = 0; w < words; ++w)
     kept_before[w + 1] = kept_before[w] + popcount64(kept_bits[w]);
   const std::uint32_t kept = kept_before[words];
-  if (kept == T) return;
+  const auto untagged_regions = [&] {
+    if (tagged) return;
+    detail::reserve_huge_to_write(r.region, kept);
+    r.region.assign(kept, none);
+  };
+  if (kept == T) return untagged_regions();
   const auto is_kept = [&](std::uint32_t t) { return (kept_bits[t / 64] >> (t % 64) & 1) != 0; };
   const auto new_id = [&](std::uint32_t t) {
     return kept_before[t / 64] + popcount64(kept_bits[t / 64] & ((std::uint64_t{1} << (t % 64)) - 1));
@@ -240,13 +248,14 @@ void apply_domain(const Kernel& kernel, ConstrainedTriangulation& r, const Const
       r.segment_of[3 * u + k] = r.segment_of[3 * t + k];
       r.halfedges[3 * u + k] = o == none || !is_kept(o / 3) ? none : 3 * new_id(o / 3) + o % 3;
     }
-    r.region[u] = r.region[t];
+    if (tagged) r.region[u] = r.region[t];
     ++u;
   }
   r.triangles.resize(3 * kept);
   r.halfedges.resize(3 * kept);
   r.segment_of.resize(3 * kept);
-  r.region.resize(kept);
+  if (tagged) r.region.resize(kept);
+  untagged_regions();
 }
 
 }  // namespace constrained_detail

@@ -50,13 +50,17 @@ inline void populate_pages(void* p, std::size_t bytes) noexcept {
 #endif
 }
 
+/// A std::vector block is advised for huge pages from this size: it then holds at least one
+/// whole aligned 2 MiB page.
+inline constexpr std::size_t huge_advice_from = std::size_t{4} << 20;
+
 template <class T>
 void reserve_huge(std::vector<T>& v, std::size_t n) {
   v.reserve(n);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
   const std::size_t bytes = v.capacity() * sizeof(T);
-  if (bytes < 4 * huge) return;
+  if (bytes < huge_advice_from) return;
   const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
   const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1);
   const std::uintptr_t last = (begin + bytes) & ~(huge - 1);
@@ -80,10 +84,10 @@ void reserve_huge_to_write(std::vector<T>& v, std::size_t n) {
   const auto populate = [](std::uintptr_t a, std::uintptr_t b) {
     if (b > a) populate_pages(reinterpret_cast<void*>(a), b - a);
   };
-  // reserve_huge advised [first, last) when the block has 8 MiB or more (as computed there).
+  // What reserve_huge advised: [first, last), computed as there.
   const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1);
   const std::uintptr_t last = (begin + v.capacity() * sizeof(T)) & ~(huge - 1);
-  if (v.capacity() * sizeof(T) >= 4 * huge && last > first) {
+  if (v.capacity() * sizeof(T) >= huge_advice_from && last > first) {
     populate(from, std::min(first, to));
     populate(std::max(last, from), to);
   } else {
