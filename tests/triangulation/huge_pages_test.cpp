@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <sweepcircle/detail/huge_pages.h>
+#include <sweepcircle/detail/mesh.h>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -64,6 +65,29 @@ TEST(HugePages, ReserveToWriteMapsTheBlockBeforeAnyWrite) {
   const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
   const std::size_t whole = n * sizeof(std::uint32_t) / page - 1;  // the whole pages inside
   EXPECT_GE(resident_pages(v.data(), n * sizeof(std::uint32_t)), whole);
+}
+
+// The mesh maps its reserved arrays a stretch at a time as triangles come: the pages of the
+// first triangles are resident, those far beyond them are not (the peak of an input that
+// switches algorithms is not raised by a reservation mapped in advance).
+TEST(HugePages, MeshMapsItsArraysAsTrianglesCome) {
+  if (!kernel_populates()) {
+    std::printf("MADV_POPULATE_WRITE not supported by this kernel: residency not checked\n");
+    return;
+  }
+  sweepcircle::detail::Mesh mesh;
+  const std::size_t reserved = std::size_t{3} << 21;  // entries: 24 MiB per array
+  mesh.tri.reserve(reserved);  // plain reserve: no huge-page advice, every page small
+  mesh.half.reserve(reserved);
+  for (std::uint32_t t = 0; t < 10; ++t) mesh.add_triangle(3 * t, 3 * t + 1, 3 * t + 2, sweepcircle::detail::none,
+                                                           sweepcircle::detail::none, sweepcircle::detail::none);
+  const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  const std::size_t stretch = 4 * (std::size_t{1} << 16);  // bytes mapped ahead (mesh.h)
+  for (const std::uint32_t* a : {mesh.tri.data(), mesh.half.data()}) {
+    EXPECT_GE(resident_pages(a, stretch), stretch / page - 1);
+    // Past 8 MiB: beyond any huge page the first stretch could fall in under THP "always".
+    EXPECT_EQ(resident_pages(reinterpret_cast<const char*>(a) + (std::size_t{8} << 20), std::size_t{8} << 20), 0u);
+  }
 }
 #endif
 

@@ -131,6 +131,7 @@ struct Context {
   void clear_mesh() {
     mesh.tri.clear();
     mesh.half.clear();
+    mesh.mapped_to = 0;
     stack.clear();
   }
 };

@@ -196,8 +196,8 @@ void insert_incrementally(Context<Kernel, kStats>& c, std::uint32_t first, std::
 template <class Kernel, bool kStats, class Orig>
 void triangulate_incrementally(Context<Kernel, kStats>& c, std::uint32_t m, Orig& orig) {
   c.clear_mesh();
-  reserve_huge_to_write(c.mesh.tri, 6 * std::size_t{m});
-  reserve_huge_to_write(c.mesh.half, 6 * std::size_t{m});
+  reserve_huge(c.mesh.tri, 6 * std::size_t{m});
+  reserve_huge(c.mesh.half, 6 * std::size_t{m});
   c.frontier.init(m, 1, c.mesh.tri);
   c.frontier.init_triangle(0, 1, 2, c.mesh.add_triangle(0, 1, 2, none, none, none));
   insert_incrementally(c, 3, m, orig);

@@ -7,10 +7,13 @@
 //            frontier during the sweep, the convex hull at the end)
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "../triangulation_types.h"
+#include "huge_pages.h"
 
 namespace sweepcircle {
 namespace detail {
@@ -23,6 +26,10 @@ constexpr std::uint32_t prev_halfedge(std::uint32_t e) noexcept { return Triangu
 struct Mesh {
   std::vector<std::uint32_t> tri;
   std::vector<std::uint32_t> half;
+  /// How far into the reserved arrays the pages are mapped (populate_pages): add_triangle maps
+  /// the next 256 KiB of each when it gets there, so their pages are not faulted one by one,
+  /// and none is mapped long before it is written (the peak stays what the triangles need).
+  std::size_t mapped_to = 0;
 
   std::uint32_t triangle_count() const noexcept { return static_cast<std::uint32_t>(tri.size() / 3); }
 
@@ -36,6 +43,7 @@ struct Mesh {
   std::uint32_t add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t ab,
                              std::uint32_t bc, std::uint32_t ca) {
     const auto e = static_cast<std::uint32_t>(tri.size());
+    if (e + 3 > mapped_to) map_ahead();
     tri.push_back(a);
     tri.push_back(b);
     tri.push_back(c);
@@ -46,6 +54,16 @@ struct Mesh {
     link(e + 1, bc);
     link(e + 2, ca);
     return e;
+  }
+
+  void map_ahead() noexcept {
+    constexpr std::size_t stretch = std::size_t{1} << 16;  // entries: 256 KiB of each array
+    const std::size_t from = tri.size(), to = std::min(tri.capacity(), half.capacity());
+    mapped_to = from + stretch;
+    if (to <= from) return;  // not reserved: push_back's growth maps as it goes
+    const std::size_t count = std::min(stretch, to - from);
+    populate_pages(tri.data() + from, count * sizeof(std::uint32_t));
+    populate_pages(half.data() + from, count * sizeof(std::uint32_t));
   }
 
   /// Lawson's legalization with an explicit stack of suspect half-edges: pops each, and flips it

@@ -155,8 +155,8 @@ class SweepCircle {
   // ---- initialization (Section 3.1) -------------------------------------------------------
   /// The first triangle (0, 1, 2) and the initial frontier 0 -> 1 -> 2 (Figure 5).
   void initialize() {
-    reserve_huge_to_write(c_.mesh.tri, 6 * std::size_t{m_});  // 6 m - 3 hull - 6 of them written
-    reserve_huge_to_write(c_.mesh.half, 6 * std::size_t{m_});
+    reserve_huge(c_.mesh.tri, 6 * std::size_t{m_});  // mapped as the triangles come (Mesh::map_ahead)
+    reserve_huge(c_.mesh.half, 6 * std::size_t{m_});
     const double k = c_.options.hash_k > 0 ? c_.options.hash_k : std::cbrt(static_cast<double>(m_));
     const double h = 1 + std::floor(static_cast<double>(m_) / std::max(1.0, k));
     c_.frontier.init(m_, static_cast<std::size_t>(std::min(h, static_cast<double>(m_) + 1)), c_.mesh.tri);
