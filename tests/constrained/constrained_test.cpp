@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <sweepcircle/constrained.h>
+#include <sweepcircle/counting_kernel.h>
 
 #include "constrained_support.h"
 
@@ -650,6 +651,39 @@ TEST(Constrained, VerifierCatchesAMissingSegment) {
     if (r.halfedges[e] != ConstrainedTriangulation::none) r.segment_of[e] = 0;
   const auto w = sweepcircle::verify_constrained(r, s.data(), s.size());
   EXPECT_GE(w.count(sweepcircle::ConstrainedViolationKind::bad_segment_mark), 1u) << w.summary();
+}
+
+// A star whose spokes are not Delaunay edges (a centre joined to every point of a ring whose
+// radius alternates: the spokes to the outer points pass between inner ones) was quadratic:
+// each spoke's insertion rotated around the centre, whose fan holds every spoke inserted
+// before it (80 000 points: 12 s). Work counts, not times: the orientation tests beyond
+// triangulate()'s own stay a constant per spoke as the star grows fourfold.
+TEST(Constrained, StarOfNonDelaunaySpokesCostsAConstantPerSpoke) {
+  double per_spoke[2] = {0, 0};
+  const std::size_t sizes[2] = {2000, 8000};
+  for (int i = 0; i < 2; ++i) {
+    const std::size_t n = sizes[i];
+    std::vector<Point2> p = {{0, 0}};
+    std::vector<Segment> s;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double a = 6.283185307179586 * double(k) / double(n), r = 1 + 0.3 * double(k % 2);
+      p.push_back({r * std::cos(a), r * std::sin(a)});
+      s.push_back({0, static_cast<std::uint32_t>(k + 1)});
+    }
+    sweepcircle::Counting<sweepcircle::AdaptiveKernel> plain, constrained;
+    (void)sweepcircle::triangulate(p.data(), p.size(), sweepcircle::Options{}, plain);
+    const ConstrainedTriangulation r =
+        sweepcircle::triangulate_constrained(p.data(), p.size(), s.data(), s.size(), ConstrainedOptions{}, constrained);
+    const auto report = sweepcircle::verify_constrained(r, s.data(), s.size());
+    ASSERT_TRUE(report.ok()) << report.summary();
+    for (std::uint32_t k = 0; k < n; ++k) ASSERT_TRUE(has_edge(r, 0, k + 1, k)) << "spoke " << k;
+    const double extra = double(constrained.counts()[sweepcircle::Predicate::orient2d]) -
+                         double(plain.counts()[sweepcircle::Predicate::orient2d]);
+    per_spoke[i] = extra / double(n);
+  }
+  EXPECT_LT(per_spoke[0], 40.0);
+  EXPECT_LT(per_spoke[1], 40.0);
+  EXPECT_LT(per_spoke[1], 1.5 * per_spoke[0] + 4) << per_spoke[0] << " -> " << per_spoke[1];
 }
 
 }  // namespace

@@ -82,7 +82,10 @@ class ConstrainedMesh {
   std::uint32_t locality_key(std::uint32_t v) const { return out_edge_[v]; }
 
   /// Constrains the straight segment a-b (distinct vertices of the mesh) as input segment s.
-  void insert(std::uint32_t a, const std::uint32_t b, std::uint32_t s, const Segment* segments) {
+  void insert(std::uint32_t a, std::uint32_t b, std::uint32_t s, const Segment* segments) {
+    // Rotations around a vertex cost its degree: start from the end with the smaller fan (a
+    // centre joined to every point of a ring would otherwise be rotated around for each spoke).
+    if (a != b && smaller_fan_at(b, a)) std::swap(a, b);
     // The common case first (outlines, meshes' boundaries): a-b is already an edge. Vertex
     // numbers only, no predicate.
     if (a != b) {
@@ -128,6 +131,22 @@ class ConstrainedMesh {
     const Sign s = kernel_.incircle(p_[a], p_[b], p_[c], p_[d]);
     if (s != Sign::zero || !canonical_) return s;
     return detail::perturbed_incircle(kernel_, p_[a], p_[b], p_[c], p_[d]);
+  }
+
+  /// Whether v has at most k half-edges around it (as for_each_out counts them).
+  bool degree_at_most(std::uint32_t v, std::uint32_t k) const {
+    std::uint32_t count = 0;
+    bool more = false;
+    for_each_out(v, [&](std::uint32_t) { return more = ++count > k; });
+    return !more;
+  }
+  /// Whether u's fan is smaller than w's, or as small: both measured in doubling steps, so at a
+  /// cost of O(the smaller degree).
+  bool smaller_fan_at(std::uint32_t u, std::uint32_t w) const {
+    for (std::uint32_t k = 8;; k *= 2) {
+      const bool u_small = degree_at_most(u, k), w_small = degree_at_most(w, k);
+      if (u_small || w_small) return u_small && !w_small;
+    }
   }
 
   /// Calls f(e) for each half-edge e leaving v until f returns true.
