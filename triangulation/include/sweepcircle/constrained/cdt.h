@@ -140,8 +140,8 @@ class ConstrainedMesh {
     for_each_out(v, [&](std::uint32_t) { return more = ++count > k; });
     return !more;
   }
-  /// Whether u's fan is smaller than w's, or as small: both measured in doubling steps, so at a
-  /// cost of O(the smaller degree).
+  /// Whether u's fan is smaller than w's: both measured in doubling steps (8, 16, ...), so at a
+  /// cost of O(the smaller degree); false when both fit in the same step.
   bool smaller_fan_at(std::uint32_t u, std::uint32_t w) const {
     for (std::uint32_t k = 8;; k *= 2) {
       const bool u_small = degree_at_most(u, k), w_small = degree_at_most(w, k);

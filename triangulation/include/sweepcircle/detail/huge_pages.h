@@ -7,9 +7,10 @@
 // `madvise` mode, advising the page-aligned interior of the fresh buffer lets the kernel back it
 // with 2 MiB pages (a few hundred faults). Only a hint: elsewhere it does nothing. Under a
 // hypervisor a fault costs more (8.6 us per 4 KiB page on the project's machine: 2.1 ms per MiB
-// written fresh, 0.07 with huge pages), so what huge pages cannot cover -- the unaligned head and
-// tail of a std::vector's block -- is mapped in one call (MADV_POPULATE_WRITE, Linux 5.14) when
-// the caller is about to write it (reserve_huge_to_write): 0.06 ms per MiB.
+// written fresh, 0.07-0.18 in huge pages), so what huge pages cannot cover -- the unaligned head
+// and tail of a std::vector's block -- is mapped in one call (MADV_POPULATE_WRITE, Linux 5.14)
+// when the caller is about to write it (reserve_huge_to_write): 0.2-1.1 ms per MiB mapped and
+// written. The measure that counts: 1M points on a plate with 10,000 holes, 0.75 -> 0.65 s.
 #pragma once
 
 #include <algorithm>
@@ -54,17 +55,27 @@ inline void populate_pages(void* p, std::size_t bytes) noexcept {
 /// whole aligned 2 MiB page.
 inline constexpr std::size_t huge_advice_from = std::size_t{4} << 20;
 
+/// The whole aligned 2 MiB pages of a std::vector's block that reserve_huge advises: [first,
+/// last), empty (first == last) when the block is under huge_advice_from.
+struct HugeInterior {
+  std::uintptr_t first, last;
+};
+template <class T>
+HugeInterior huge_interior(const std::vector<T>& v) noexcept {
+  constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
+  const std::size_t bytes = v.capacity() * sizeof(T);
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1), last = (begin + bytes) & ~(huge - 1);
+  if (bytes < huge_advice_from || last <= first) return {begin, begin};
+  return {first, last};
+}
+
 template <class T>
 void reserve_huge(std::vector<T>& v, std::size_t n) {
   v.reserve(n);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
-  const std::size_t bytes = v.capacity() * sizeof(T);
-  if (bytes < huge_advice_from) return;
-  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(huge - 1);
-  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  const HugeInterior h = huge_interior(v);
+  if (h.last > h.first) madvise(reinterpret_cast<void*>(h.first), h.last - h.first, MADV_HUGEPAGE);
 #endif
 }
 
@@ -76,7 +87,6 @@ template <class T>
 void reserve_huge_to_write(std::vector<T>& v, std::size_t n) {
   reserve_huge(v, n);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
   const std::size_t bytes = n * sizeof(T), size = v.size() * sizeof(T);  // [0, size) is mapped
   if (bytes <= size || bytes < (std::size_t{1} << 16)) return;
   const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
@@ -84,12 +94,10 @@ void reserve_huge_to_write(std::vector<T>& v, std::size_t n) {
   const auto populate = [](std::uintptr_t a, std::uintptr_t b) {
     if (b > a) populate_pages(reinterpret_cast<void*>(a), b - a);
   };
-  // What reserve_huge advised: [first, last), computed as there.
-  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1);
-  const std::uintptr_t last = (begin + v.capacity() * sizeof(T)) & ~(huge - 1);
-  if (v.capacity() * sizeof(T) >= huge_advice_from && last > first) {
-    populate(from, std::min(first, to));
-    populate(std::max(last, from), to);
+  const HugeInterior h = huge_interior(v);
+  if (h.last > h.first) {
+    populate(from, std::min(h.first, to));
+    populate(std::max(h.last, from), to);
   } else {
     populate(from, to);
   }
