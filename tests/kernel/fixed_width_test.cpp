@@ -14,7 +14,7 @@ namespace {
 
 using namespace kt;
 namespace bmp = boost::multiprecision;
-using Big = bmp::cpp_int;
+using Big = bmp::number<bmp::cpp_int_backend<>, bmp::et_off>;  // formulas.h: no expression templates
 
 template <int L>
 Big to_big(const sc::FixedInteger<L>& v) {

@@ -3,12 +3,17 @@
 // expansion arithmetic is exact, and safe_exponent_range's window is what its proof needs.
 #include <gtest/gtest.h>
 
+#include <type_traits>
+#include <utility>
+
+#include <boost/multiprecision/cpp_int.hpp>
 #include <sweepcircle/expansion.h>
 
 #include "kernel_test_support.h"
 
 namespace {
 
+namespace bmp = boost::multiprecision;
 using namespace kt;
 using sc::AdaptiveStage;
 using sc::Predicate;
@@ -21,6 +26,9 @@ Rational value(const sc::expansion::Expansion<N>& e) {
   return s;
 }
 Rational exact(double v) { return sc::detail::exact_rational<Rational>(v); }
+
+/// 1 when the first difference of p (p[0] - p[4]) is inexact.
+int acx_nonzero(const double* p) { return sc::detail::first_order(p[0], p[4]).tail != 0; }
 
 /// A double with a random exponent in [-range, range]; the default keeps degree-4 products (and
 /// their roundoff) far from overflow and underflow.
@@ -215,6 +223,8 @@ void check_paths(const std::array<sc::Point2, 4>& p, int& integer_hits, int& exp
         << "orient2d B-D " << show(p);
     ASSERT_EQ(d::compare_distance_expansion(a, b, c), Oracle::compare_distance(a, b, c))
         << "compare_distance expansion " << show(p);
+    ASSERT_EQ(d::orient2d_expansion_exact(a, b, c), Oracle::orient2d(a, b, c))
+        << "orient2d D " << show(p);
   }
   if (d::safe_exponent_range<4>({a.x, a.y, b.x, b.y, c.x, c.y, e.x, e.y})) {
     ASSERT_EQ(d::incircle_expansion(a, b, c, e, d::incircle_filter(a, b, c, e).permanent),
@@ -225,13 +235,23 @@ void check_paths(const std::array<sc::Point2, 4>& p, int& integer_hits, int& exp
   }
 }
 
-void check_paths3(const std::array<sc::Point3, 5>& p) {
+void check_paths3(const std::array<sc::Point3, 5>& p, int& integer_hits) {
   namespace d = sc::detail;
   const auto& [a, b, c, e, f] = p;
-  (void)f;
   sc::Sign s;
   if (d::orient3d_integer(a, b, c, e, s)) {
+    ++integer_hits;
     ASSERT_EQ(s, Oracle::orient3d(a, b, c, e)) << "integer orient3d " << show(p);
+  }
+  if (d::insphere_integer(a, b, c, e, f, s)) {
+    ++integer_hits;
+    ASSERT_EQ(s, Oracle::insphere(a, b, c, e, f)) << "integer insphere " << show(p);
+  }
+  if (d::safe_exponent_range<5>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, e.x, e.y, e.z, f.x,
+                                 f.y, f.z}) &&
+      d::insphere_stage_b(a, b, c, e, f, d::insphere_permanent_filter(a, b, c, e, f).permanent,
+                          s)) {
+    ASSERT_EQ(s, Oracle::insphere(a, b, c, e, f)) << "insphere B " << show(p);
   }
   if (d::safe_exponent_range<3>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, e.x, e.y, e.z})) {
     ASSERT_EQ(d::orient3d_expansion(a, b, c, e, d::orient3d_filter(a, b, c, e).permanent),
@@ -244,7 +264,7 @@ void check_paths3(const std::array<sc::Point3, 5>& p) {
 
 TEST(ExactPaths, IntegerAndExpansionStagesAgreeWithOracleOnTheirOwn) {
   Rng rng(25);
-  int integer_hits = 0, expansion_hits = 0;
+  int integer_hits = 0, expansion_hits = 0, integer_hits3 = 0;
   for (int i = 0; i < cases(1500); ++i) {
     const int spread = i % 4;
     check_paths(near_line<4>(rng, spread), integer_hits, expansion_hits);
@@ -263,15 +283,27 @@ TEST(ExactPaths, IntegerAndExpansionStagesAgreeWithOracleOnTheirOwn) {
       q = {std::ldexp(std::uniform_real_distribution<double>(-2, 2)(rng), e),
            std::ldexp(std::uniform_real_distribution<double>(-2, 2)(rng), e + (i % 11))};
     check_paths(close, integer_hits, expansion_hits);
-    check_paths3(near_plane(rng, spread));
+    check_paths3(near_plane(rng, spread), integer_hits3);
+    // exactly cospherical small integers, scaled anywhere (insphere's integer stage)
+    std::array<sc::Point3, 5> ball;
+    const sc::Point3 lattice[] = {{3, 4, 12}, {-12, 3, 4}, {4, -12, 3}, {0, 0, -13}, {5, 0, 12},
+                                  {-3, -4, 12}, {12, 0, -5}};
+    const int k = std::uniform_int_distribution<int>(-1000, 1000)(rng);
+    for (auto& q : ball) {
+      const sc::Point3 l = lattice[std::uniform_int_distribution<int>(0, 6)(rng)];
+      q = {std::ldexp(l.x, k), std::ldexp(l.y, k), std::ldexp(l.z, k)};
+    }
+    ball[4].z = std::ldexp(lattice[i % 7].z + (i % 3) - 1.0, k);  // on, inside or outside
+    check_paths3(ball, integer_hits3);
     std::array<sc::Point3, 5> flat;
     for (auto& q : flat) {
       const double x = moderate(rng) * 1e-20 + std::uniform_real_distribution<double>(-1, 1)(rng);
       q = {x, std::uniform_real_distribution<double>(-1, 1)(rng), x};
     }
-    check_paths3(flat);
+    check_paths3(flat, integer_hits3);
     if (HasFatalFailure()) return;
   }
+  EXPECT_GT(integer_hits3, 100);
   EXPECT_GT(integer_hits, 100);
   EXPECT_GT(expansion_hits, 100);
 }
@@ -415,6 +447,140 @@ TEST(StageA, InsphereOfCosphericalPointsNearOverflowIsZero) {
       ASSERT_EQ(sc::AdaptiveKernel::insphere(a, b, c, d, e), sc::Sign::zero) << k << " " << show(p);
     }
   }
+}
+
+
+// ---- stages derived from formulas.h's trees ----------------------------------------------------
+
+/// The integer stage's widths, as the compiler derives them node by node from the trees
+/// (integer_stage.h's table): a bound past a storage boundary would change these types.
+namespace widths {
+namespace d = sc::detail;
+using L62 = d::Bounded<62>;
+using L61 = d::Bounded<61>;
+using L60 = d::Bounded<60>;
+static_assert(std::is_same_v<decltype(sc::formula::orient2d(L62{}, L62{}, L62{}, L62{}, L62{}, L62{})),
+                             d::Bounded<127>>);
+static_assert(std::is_same_v<decltype(sc::formula::compare_distance(L62{}, L62{}, L62{}, L62{}, L62{},
+                                                                    L62{})),
+                             d::Bounded<127>>);
+static_assert(std::is_same_v<decltype(sc::formula::incircle(L61{}, L61{}, L61{}, L61{}, L61{}, L61{},
+                                                            L61{}, L61{})),
+                             d::Bounded<252>>);
+static_assert(std::is_same_v<decltype(sc::formula::orient3d(L62{}, L62{}, L62{}, L62{}, L62{}, L62{},
+                                                            L62{}, L62{}, L62{}, L62{}, L62{}, L62{})),
+                             d::Bounded<192>>);
+static_assert(std::is_same_v<decltype(sc::formula::insphere(L60{}, L60{}, L60{}, L60{}, L60{}, L60{},
+                                                            L60{}, L60{}, L60{}, L60{}, L60{}, L60{},
+                                                            L60{}, L60{}, L60{})),
+                             d::Bounded<312>>);
+static_assert(std::is_same_v<d::Bounded<127>::storage, d::int128_t>);
+static_assert(std::is_same_v<d::Bounded<252>::storage, d::WideInt<4>>);
+static_assert(std::is_same_v<d::Bounded<312>::storage, d::WideInt<5>>);
+}  // namespace widths
+
+/// WideInt arithmetic against Boost's integers: sums, differences and products of every width
+/// the trees use, signs included, at the ends of each bound.
+TEST(IntegerStage, WideArithmeticIsExact) {
+  namespace d = sc::detail;
+  using Big = bmp::number<bmp::cpp_int_backend<>, bmp::et_off>;
+  Rng rng(51);
+  auto word = [&] { return std::uniform_int_distribution<std::uint64_t>()(rng); };
+  auto to_big = [](const auto& w) {
+    constexpr int n = sizeof(w.w) / 8;
+    Big r = 0;
+    for (int i = n - 1; i >= 0; --i) r = (r << 64) + Big(w.w[i]);
+    if (w.w[n - 1] >> 63) r -= Big(1) << (64 * n);
+    return r;
+  };
+  for (int i = 0; i < cases(20000); ++i) {
+    // a below 2^124 (an int128 lift or minor), b below 2^186 (three words), both signs
+    d::int128_t a = static_cast<d::int128_t>((static_cast<d::uint128_t>(word()) << 64 | word()) >> (4 + i % 64));
+    if (i % 2) a = -a;
+    d::WideInt<3> b{{word(), word(), word() >> (7 + i % 57)}};
+    if (i % 3 == 0) b = d::widen<3>(d::int128_t{0}) - b;
+    const Big ba = Big(a >= 0 ? static_cast<d::uint128_t>(a) : static_cast<d::uint128_t>(-a)) *
+                   (a < 0 ? -1 : 1);
+    const Big bb = to_big(b);
+    ASSERT_EQ(to_big(d::wide_product<5>(a, b)), ba * bb) << i;
+    ASSERT_EQ(to_big(d::wide_product<4>(a, a)), ba * ba) << i;
+    ASSERT_EQ(to_big(d::wide_product<3>(std::int64_t(-7 - i), a)), Big(-7 - i) * ba) << i;
+    const auto p = d::wide_product<5>(a, b), q = d::widen<5>(b);
+    ASSERT_EQ(to_big(p + q), ba * bb + bb) << i;
+    ASSERT_EQ(to_big(q - p), bb - ba * bb) << i;
+    ASSERT_EQ(static_cast<int>(d::sign_of_integer(p - p)), 0);
+    ASSERT_EQ(static_cast<int>(d::sign_of_integer(p)), (ba * bb).sign()) << i;
+  }
+}
+
+/// Stage C is the tree on FirstOrder leaves; Shewchuk's bounds C hold for his sums, so the
+/// tree's first-order part must be his, bit for bit (the sums below are predicates.c's
+/// orient2dadapt, incircleadapt and orient3dadapt stage C, in their order of evaluation).
+TEST(StageC, FirstOrderTreeIsShewchuksSum) {
+  namespace d = sc::detail;
+  Rng rng(52);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto coordinate = [&] { return u(rng) * (1 + 1e-9 * u(rng)) + moderate(rng) * 1e-17; };
+  int compared = 0;
+  for (int i = 0; i < cases(20000); ++i) {
+    double p[12];
+    for (double& v : p) v = coordinate();
+    const auto fo = [&](int j, int k) { return d::first_order(p[j], p[k]); };
+    {  // orient2d of (p0, p1), (p2, p3), (p4, p5)
+      const auto acx = fo(0, 4), acy = fo(1, 5), bcx = fo(2, 4), bcy = fo(3, 5);
+      const double shewchuk = (acx.value * bcy.tail + bcy.value * acx.tail) -
+                              (acy.value * bcx.tail + bcx.value * acy.tail);
+      ASSERT_EQ(sc::formula::orient2d_tree(acx, acy, bcx, bcy).tail, shewchuk) << i;
+    }
+    {  // incircle of (p0, p1) ... (p6, p7)
+      const auto a = fo(0, 6), ay = fo(1, 7), b = fo(2, 6), by = fo(3, 7), c = fo(4, 6),
+                 cy = fo(5, 7);
+      const double adx = a.value, ady = ay.value, bdx = b.value, bdy = by.value, cdx = c.value,
+                   cdy = cy.value;
+      const double adxt = a.tail, adyt = ay.tail, bdxt = b.tail, bdyt = by.tail, cdxt = c.tail,
+                   cdyt = cy.tail;
+      const double shewchuk =
+          ((adx * adx + ady * ady) * ((bdx * cdyt + cdy * bdxt) - (bdy * cdxt + cdx * bdyt)) +
+           2.0 * (adx * adxt + ady * adyt) * (bdx * cdy - bdy * cdx)) +
+          ((bdx * bdx + bdy * bdy) * ((cdx * adyt + ady * cdxt) - (cdy * adxt + adx * cdyt)) +
+           2.0 * (bdx * bdxt + bdy * bdyt) * (cdx * ady - cdy * adx)) +
+          ((cdx * cdx + cdy * cdy) * ((adx * bdyt + bdy * adxt) - (ady * bdxt + bdx * adyt)) +
+           2.0 * (cdx * cdxt + cdy * cdyt) * (adx * bdy - ady * bdx));
+      ASSERT_EQ(sc::formula::incircle_tree(a, ay, b, by, c, cy).tail, shewchuk) << i;
+    }
+    {  // orient3d of (p0, p1, p2) ... (p9, p10, p11)
+      const auto a = fo(0, 9), ay = fo(1, 10), az = fo(2, 11), b = fo(3, 9), by = fo(4, 10),
+                 bz = fo(5, 11), c = fo(6, 9), cy = fo(7, 10), cz = fo(8, 11);
+      const double adx = a.value, ady = ay.value, adz = az.value, bdx = b.value, bdy = by.value,
+                   bdz = bz.value, cdx = c.value, cdy = cy.value, cdz = cz.value;
+      const double adxt = a.tail, adyt = ay.tail, adzt = az.tail, bdxt = b.tail, bdyt = by.tail,
+                   bdzt = bz.tail, cdxt = c.tail, cdyt = cy.tail, cdzt = cz.tail;
+      const double shewchuk = (adz * ((bdx * cdyt + cdy * bdxt) - (bdy * cdxt + cdx * bdyt)) +
+                               adzt * (bdx * cdy - bdy * cdx)) +
+                              (bdz * ((cdx * adyt + ady * cdxt) - (cdy * adxt + adx * cdyt)) +
+                               bdzt * (cdx * ady - cdy * adx)) +
+                              (cdz * ((adx * bdyt + bdy * adxt) - (ady * bdxt + bdx * adyt)) +
+                               cdzt * (adx * bdy - ady * bdx));
+      ASSERT_EQ(sc::formula::orient3d_tree(a, ay, az, b, by, bz, c, cy, cz).tail, shewchuk) << i;
+    }
+    compared += acx_nonzero(p);
+  }
+  EXPECT_GT(compared, cases(20000) / 2);  // most cases had inexact differences
+}
+
+/// insphere's integer stage: 60-bit grids pass, wider ones fall through to the later stages.
+TEST(IntegerStage, InsphereWindowEdges) {
+  namespace d = sc::detail;
+  sc::Sign s;
+  const double one = 1.0 + 0x1p-52;  // a multiple of 2^-52: 2^52 + 1 on the grid
+  const sc::Point3 o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
+  ASSERT_TRUE(d::insphere_integer(o, x, y, z, {one, 0x1p7, 0}, s));  // 60 bits
+  EXPECT_EQ(s, Oracle::insphere(o, x, y, z, {one, 0x1p7, 0}));
+  EXPECT_FALSE(d::insphere_integer(o, x, y, z, {one, 0x1p8, 0}, s));  // 61 bits
+  const double m = std::numeric_limits<double>::max();
+  const sc::Point3 big[5] = {{m, -m, m}, {-m, m, m}, {m, m, -m}, {-m, -m, -m}, {m, m, m}};
+  ASSERT_TRUE(d::insphere_integer(big[0], big[1], big[2], big[3], big[4], s));
+  EXPECT_EQ(s, Oracle::insphere(big[0], big[1], big[2], big[3], big[4]));
 }
 
 }  // namespace

@@ -34,7 +34,8 @@ struct ExactKernel {
   // The number type of a predicate of this degree whose expanded determinant has Terms monomials
   // (formulas.h: orient2d 2, compare_distance 4, orient3d 6, incircle 12, insphere 72).
   template <int Degree, int Terms>
-  using number_for = std::conditional_t<fixed, exact_integer<Degree, Terms>, Number>;
+  using number_for =
+      std::conditional_t<fixed, exact_integer<Degree, Terms>, without_expression_templates_t<Number>>;
 
  public:
   static Sign orient2d(const Point2& a, const Point2& b, const Point2& c) noexcept(fixed) {

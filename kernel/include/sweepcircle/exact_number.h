@@ -44,6 +44,19 @@ using DefaultExactRational = boost::multiprecision::cpp_rational;
 using DefaultExactInteger = boost::multiprecision::cpp_int;
 #endif
 
+/// Number with its operators returning numbers, not expression templates: formulas.h's trees
+/// keep every node as the type its operation returns (formulas.h, top).
+template <class Number>
+struct without_expression_templates {
+  using type = Number;
+};
+template <class Backend, boost::multiprecision::expression_template_option Option>
+struct without_expression_templates<boost::multiprecision::number<Backend, Option>> {
+  using type = boost::multiprecision::number<Backend, boost::multiprecision::et_off>;
+};
+template <class Number>
+using without_expression_templates_t = typename without_expression_templates<Number>::type;
+
 /// ExactKernel's default Number: each predicate in the fixed-width integer exact_integer sized
 /// for it (no allocation; noexcept).
 struct FixedWidthIntegers {};

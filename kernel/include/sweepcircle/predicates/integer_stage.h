@@ -1,32 +1,32 @@
 // SPDX-License-Identifier: MIT
-// sweepcircle: the fixed-width integer stage of orient2d, incircle, orient3d and compare_distance.
+// sweepcircle: the fixed-width integer stage of every predicate, derived from formulas.h.
 //
 // When the coordinates of one call have close binary exponents (the common case of
 // near-degenerate input: points of one region, integers, the classroom grid), they are all
 // integers on the common grid 2^E of the smallest one: c = X 2^E with |X| < 2^bits. The
 // determinants are homogeneous, so sign(det(c)) == sign(det(X)), and det(X) is evaluated
-// exactly in int64 / __int128 / a 256-bit magnitude, which is much faster than expansions.
+// exactly in fixed-width integers, which is much faster than expansions.
 //
-// Width bookkeeping (|X| < 2^b):
-//   orient2d          b = 62: differences < 2^63 (int64), products < 2^126, their difference
-//                     < 2^127: formulas.h's tree in __int128 (GCC multiplies the sign-extended
-//                     int64 differences with one 64x64->128 multiplication each)
-//   compare_distance  b = 62: squares < 2^126, sums of two < 2^127, their difference in
-//                     (-2^127, 2^127): the tree in __int128
-//   incircle          b = 61: differences < 2^62, lifts and minors < 2^125 (__int128),
-//                     lift * |minor| < 2^250, sums of three < 2^252 (256-bit magnitudes). Not
-//                     the tree: one number type for every node would have to be 256 bits wide,
-//                     and 256x256-bit products would cost several times the 128x128 ones below.
-//   orient3d          b = 62: differences < 2^63, minors < 2^127 (__int128), |z| |minor| < 2^190,
-//                     sums of three < 2^192 (256-bit magnitudes, as incircle)
-// insphere has no integer stage: degree 5 needs about 320 bits (b = 62) and 128x256-bit
-// products; its near-degenerate calls go to the expansion stage B and the big-number stage.
+// The evaluation is formulas.h's point-level function on Bounded<B> leaves: an integer that
+// carries, in its type, a bound on its magnitude (|v| < 2^B). Each + - * returns the bound of
+// its result (a product adds the bounds, a sum takes the larger plus one, the difference of two
+// nonnegative values -- sums of squares, lift() below -- the larger), and the bound picks the
+// storage: int64 up to 63 bits, __int128 up to 127, WideInt<words> beyond. So the width
+// bookkeeping is the compiler's, node by node: for instance incircle on 61-bit integers has
+// differences below 2^62 (int64), lifts and minors below 2^125 (__int128), lift * minor below
+// 2^250 and the sum of three below 2^252 (four words). The grid's bits per predicate are chosen
+// so that the widest node fits the fewest words:
+//   orient2d, compare_distance 62 -> 127 bits (__int128)
+//   incircle                   61 -> 252 bits (4 words)
+//   orient3d                   62 -> 192 bits (4 words; the products of z and a minor 3)
+//   insphere                   60 -> 312 bits (5 words)
 // See to_common_grid for when the stage applies (close exponents, or short mantissas such as
-// integers of any spread below 2^b).
+// integers of any spread below 2^bits).
 #pragma once
 
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "../types.h"
 #include "formulas.h"
@@ -119,141 +119,258 @@ inline bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N]) noexcept 
     return to_common_grid_by_bits<Bits>(v, X);
 }
 
-template <class T>
-Sign compare(const T& l, const T& r) noexcept {
-  return l > r ? Sign::positive : (l < r ? Sign::negative : Sign::zero);
-}
+// ---- integers wider than __int128 --------------------------------------------------------------
 
-/// An unsigned 256-bit magnitude, little-endian 64-bit words.
-struct U256 {
-  std::uint64_t w[4];
+/// A signed integer of 64 Words bits, two's complement, little-endian words.
+template <int Words>
+struct WideInt {
+  static_assert(Words >= 2, "narrower values are int64 or __int128");
+  std::uint64_t w[Words];
 };
 
-inline U256 mul_128x128(uint128_t a, uint128_t b) noexcept {
-  const std::uint64_t a0 = static_cast<std::uint64_t>(a), a1 = static_cast<std::uint64_t>(a >> 64);
-  const std::uint64_t b0 = static_cast<std::uint64_t>(b), b1 = static_cast<std::uint64_t>(b >> 64);
-  const uint128_t p00 = static_cast<uint128_t>(a0) * b0, p01 = static_cast<uint128_t>(a0) * b1;
-  const uint128_t p10 = static_cast<uint128_t>(a1) * b0, p11 = static_cast<uint128_t>(a1) * b1;
-  const uint128_t mid = (p00 >> 64) + static_cast<std::uint64_t>(p01) + static_cast<std::uint64_t>(p10);
-  const uint128_t mid2 = (mid >> 64) + (p01 >> 64) + (p10 >> 64) + static_cast<std::uint64_t>(p11);
-  return {{static_cast<std::uint64_t>(p00), static_cast<std::uint64_t>(mid),
-           static_cast<std::uint64_t>(mid2),
-           static_cast<std::uint64_t>((mid2 >> 64) + (p11 >> 64))}};
+/// The words of v sign-extended to Words (v: int64, __int128 or a narrower WideInt).
+template <int Words>
+inline WideInt<Words> widen(std::int64_t v) noexcept {
+  WideInt<Words> r;
+  r.w[0] = static_cast<std::uint64_t>(v);
+  for (int i = 1; i < Words; ++i) r.w[i] = static_cast<std::uint64_t>(v >> 63);
+  return r;
+}
+template <int Words>
+inline WideInt<Words> widen(int128_t v) noexcept {
+  WideInt<Words> r;
+  r.w[0] = static_cast<std::uint64_t>(v);
+  r.w[1] = static_cast<std::uint64_t>(v >> 64);
+  for (int i = 2; i < Words; ++i) r.w[i] = static_cast<std::uint64_t>(v >> 127);
+  return r;
+}
+template <int Words, int From>
+inline WideInt<Words> widen(const WideInt<From>& v) noexcept {
+  static_assert(From <= Words, "widening only");
+  WideInt<Words> r;
+  for (int i = 0; i < From; ++i) r.w[i] = v.w[i];
+  const std::uint64_t fill = 0 - (v.w[From - 1] >> 63);
+  for (int i = From; i < Words; ++i) r.w[i] = fill;
+  return r;
 }
 
-/// s += t (the callers' sums stay below 2^252: no carry out).
-inline void add_to(U256& s, const U256& t) noexcept {
+template <int Words>
+inline WideInt<Words> operator+(const WideInt<Words>& a, const WideInt<Words>& b) noexcept {
+  WideInt<Words> r;
   std::uint64_t carry = 0;
-  for (int i = 0; i < 4; ++i) {
-    const uint128_t x = static_cast<uint128_t>(s.w[i]) + t.w[i] + carry;
-    s.w[i] = static_cast<std::uint64_t>(x);
-    carry = static_cast<std::uint64_t>(x >> 64);
+  for (int i = 0; i < Words; ++i) {
+    const uint128_t t = static_cast<uint128_t>(a.w[i]) + b.w[i] + carry;
+    r.w[i] = static_cast<std::uint64_t>(t);
+    carry = static_cast<std::uint64_t>(t >> 64);
   }
+  return r;
 }
 
-inline Sign compare(const U256& l, const U256& r) noexcept {
-  for (int i = 3; i >= 0; --i)
-    if (l.w[i] != r.w[i]) return l.w[i] > r.w[i] ? Sign::positive : Sign::negative;
-  return Sign::zero;
+template <int Words>
+inline WideInt<Words> operator-(const WideInt<Words>& a, const WideInt<Words>& b) noexcept {
+  WideInt<Words> r;
+  std::uint64_t borrow = 0;
+  for (int i = 0; i < Words; ++i) {
+    const uint128_t t = static_cast<uint128_t>(a.w[i]) - b.w[i] - borrow;
+    r.w[i] = static_cast<std::uint64_t>(t);
+    borrow = static_cast<std::uint64_t>(t >> 64) & 1;
+  }
+  return r;
 }
 
-inline int128_t wide_product(std::int64_t a, std::int64_t b) noexcept {
-  return static_cast<int128_t>(a) * b;
+/// A value's magnitude as N words and its sign (v: int64, __int128 or a WideInt).
+template <int N>
+struct Magnitude {
+  std::uint64_t w[N];
+  bool negative;
+};
+inline Magnitude<1> magnitude(std::int64_t v) noexcept {
+  const std::uint64_t u = static_cast<std::uint64_t>(v);
+  return {{v < 0 ? 0 - u : u}, v < 0};
+}
+inline Magnitude<2> magnitude(int128_t v) noexcept {
+  const uint128_t u = static_cast<uint128_t>(v < 0 ? -v : v);  // |v| < 2^127 (Bounded's bound)
+  return {{static_cast<std::uint64_t>(u), static_cast<std::uint64_t>(u >> 64)}, v < 0};
+}
+template <int N>
+inline Magnitude<N> magnitude(const WideInt<N>& v) noexcept {
+  Magnitude<N> m;
+  m.negative = (v.w[N - 1] >> 63) != 0;
+  const std::uint64_t flip = 0 - static_cast<std::uint64_t>(m.negative);
+  std::uint64_t carry = m.negative;
+  for (int i = 0; i < N; ++i) {  // conditional negation: (w ^ flip) + carry
+    const uint128_t t = static_cast<uint128_t>(v.w[i] ^ flip) + carry;
+    m.w[i] = static_cast<std::uint64_t>(t);
+    carry = static_cast<std::uint64_t>(t >> 64);
+  }
+  return m;
 }
 
-/// The sign of a signed integer.
+/// x y in Words words, truncated (the caller's bound says nothing is lost): the magnitudes
+/// multiplied word by word, the sign applied at the end.
+template <int Words, class X, class Y>
+inline WideInt<Words> wide_product(const X& x, const Y& y) noexcept {
+  const auto a = magnitude(x);
+  const auto b = magnitude(y);
+  constexpr int na = sizeof(a.w) / sizeof(a.w[0]), nb = sizeof(b.w) / sizeof(b.w[0]);
+  WideInt<Words> r;
+  for (int i = 0; i < Words; ++i) r.w[i] = 0;
+  for (int i = 0; i < na; ++i) {
+    std::uint64_t carry = 0;
+    for (int j = 0; j < nb && i + j < Words; ++j) {
+      const uint128_t t = static_cast<uint128_t>(a.w[i]) * b.w[j] + r.w[i + j] + carry;
+      r.w[i + j] = static_cast<std::uint64_t>(t);
+      carry = static_cast<std::uint64_t>(t >> 64);
+    }
+    if (i + nb < Words) r.w[i + nb] = carry;
+  }
+  const bool negative = a.negative != b.negative;
+  const std::uint64_t flip = 0 - static_cast<std::uint64_t>(negative);
+  std::uint64_t carry = negative;
+  for (int i = 0; i < Words; ++i) {
+    const uint128_t t = static_cast<uint128_t>(r.w[i] ^ flip) + carry;
+    r.w[i] = static_cast<std::uint64_t>(t);
+    carry = static_cast<std::uint64_t>(t >> 64);
+  }
+  return r;
+}
+
+inline Sign sign_of_integer(std::int64_t v) noexcept {
+  return v > 0 ? Sign::positive : (v < 0 ? Sign::negative : Sign::zero);
+}
 inline Sign sign_of_integer(int128_t v) noexcept {
   return v > 0 ? Sign::positive : (v < 0 ? Sign::negative : Sign::zero);
 }
+template <int Words>
+inline Sign sign_of_integer(const WideInt<Words>& v) noexcept {
+  if (v.w[Words - 1] >> 63) return Sign::negative;
+  std::uint64_t any = 0;
+  for (int i = 0; i < Words; ++i) any |= v.w[i];
+  return any != 0 ? Sign::positive : Sign::zero;
+}
 
-/// orient2d exactly in integers (formulas.h's tree in __int128), or false when the exponents are
-/// too far apart.
-inline bool orient2d_integer(const Point2& a, const Point2& b, const Point2& c, Sign& out) noexcept {
-  std::int64_t X[6];
-  if (!to_common_grid<62>({a.x, a.y, b.x, b.y, c.x, c.y}, X)) return false;
-  const int128_t acx = X[0] - X[4], acy = X[1] - X[5], bcx = X[2] - X[4], bcy = X[3] - X[5];
-  out = sign_of_integer(formula::orient2d_tree(acx, acy, bcx, bcy));
+// ---- integers that know their bound ------------------------------------------------------------
+
+/// The storage of a signed value below 2^Bits in magnitude.
+template <int Bits>
+using bounded_storage_t =
+    std::conditional_t<(Bits <= 63), std::int64_t,
+                       std::conditional_t<(Bits <= 127), int128_t, WideInt<(Bits + 64) / 64>>>;
+
+/// An integer v with |v| < 2^Bits (and v >= 0 when Nonnegative), in the narrowest storage.
+template <int Bits, bool Nonnegative = false>
+struct Bounded {
+  static_assert(Bits >= 1 && Bits <= 64 * 8 - 1, "the integer stage's widths");
+  using storage = bounded_storage_t<Bits>;
+  storage v;
+};
+
+/// v in the storage of a wider bound.
+template <class To, class From>
+inline To convert(const From& v) noexcept {
+  if constexpr (std::is_same_v<To, From>)
+    return v;
+  else if constexpr (std::is_same_v<To, int128_t>)
+    return static_cast<int128_t>(v);  // From is int64
+  else
+    return widen<sizeof(To) / 8>(v);
+}
+
+template <int A, bool NA, int B, bool NB>
+inline auto operator+(const Bounded<A, NA>& x, const Bounded<B, NB>& y) noexcept {
+  using R = Bounded<(A > B ? A : B) + 1, NA && NB>;
+  using S = typename R::storage;
+  return R{convert<S>(x.v) + convert<S>(y.v)};
+}
+
+/// |x - y| < max(2^A, 2^B) when both are nonnegative; one bit more otherwise.
+template <int A, bool NA, int B, bool NB>
+inline auto operator-(const Bounded<A, NA>& x, const Bounded<B, NB>& y) noexcept {
+  using R = Bounded<(A > B ? A : B) + (NA && NB ? 0 : 1)>;
+  using S = typename R::storage;
+  return R{convert<S>(x.v) - convert<S>(y.v)};
+}
+
+template <int A, bool NA, int B, bool NB>
+inline auto operator*(const Bounded<A, NA>& x, const Bounded<B, NB>& y) noexcept {
+  using R = Bounded<A + B, NA && NB>;
+  using S = typename R::storage;
+  if constexpr (std::is_integral_v<S> || std::is_same_v<S, int128_t>)
+    return R{static_cast<S>(convert<S>(x.v) * convert<S>(y.v))};
+  else
+    return R{wide_product<sizeof(S) / 8>(x.v, y.v)};
+}
+
+/// A sum of squares is nonnegative: the lift's bound is the squares' plus one bit per doubling.
+template <int B, bool N>
+inline Bounded<2 * B + 1, true> lift(const Bounded<B, N>& x, const Bounded<B, N>& y) noexcept {
+  const auto s = x * x + y * y;
+  return {convert<typename Bounded<2 * B + 1, true>::storage>(s.v)};
+}
+template <int B, bool N>
+inline Bounded<2 * B + 2, true> lift(const Bounded<B, N>& x, const Bounded<B, N>& y,
+                                     const Bounded<B, N>& z) noexcept {
+  const auto s = x * x + y * y + z * z;
+  return {convert<typename Bounded<2 * B + 2, true>::storage>(s.v)};
+}
+
+template <int B, bool N>
+inline Sign sign_of_integer(const Bounded<B, N>& v) noexcept {
+  return sign_of_integer(v.v);
+}
+
+/// The predicate `evaluate` (a formulas.h point-level function) on the call's values as integers
+/// of the common grid of Bits bits, or false when they are not on one.
+template <int Bits, int N, class Evaluate>
+inline bool integer_sign(const double (&values)[N], Evaluate evaluate, Sign& out) noexcept {
+  std::int64_t X[N];
+  if (!to_common_grid<Bits>(values, X)) return false;
+  Bounded<Bits> leaves[N];
+  for (int i = 0; i < N; ++i) leaves[i] = {X[i]};
+  out = sign_of_integer(evaluate(leaves));
   return true;
 }
 
-/// compare_distance exactly in integers (formulas.h's tree in __int128), or false when the
-/// exponents are too far apart.
+/// The integer stage of each predicate: formulas.h's point-level function on the grid's integers,
+/// or false when the exponents are too far apart.
+inline bool orient2d_integer(const Point2& a, const Point2& b, const Point2& c, Sign& out) noexcept {
+  return integer_sign<62>({a.x, a.y, b.x, b.y, c.x, c.y}, [](const auto& v) {
+    return formula::orient2d(v[0], v[1], v[2], v[3], v[4], v[5]);
+  }, out);
+}
+
 inline bool compare_distance_integer(const Point2& o, const Point2& p, const Point2& q,
                                      Sign& out) noexcept {
-  std::int64_t X[6];
-  if (!to_common_grid<62>({o.x, o.y, p.x, p.y, q.x, q.y}, X)) return false;
-  const int128_t pox = X[2] - X[0], poy = X[3] - X[1], qox = X[4] - X[0], qoy = X[5] - X[1];
-  out = sign_of_integer(formula::compare_distance_tree(pox, poy, qox, qoy));
-  return true;
+  return integer_sign<62>({o.x, o.y, p.x, p.y, q.x, q.y}, [](const auto& v) {
+    return formula::compare_distance(v[0], v[1], v[2], v[3], v[4], v[5]);
+  }, out);
 }
 
-/// The 2x2 minors of the differences of three points from a fourth: bc = bdx cdy - cdx bdy and
-/// its cyclic shifts (formulas.h's incircle and orient3d trees), each below 2^127.
-struct Minors {
-  int128_t bc, ca, ab;
-};
-inline Minors minors(std::int64_t adx, std::int64_t ady, std::int64_t bdx, std::int64_t bdy,
-                     std::int64_t cdx, std::int64_t cdy) noexcept {
-  return {wide_product(bdx, cdy) - wide_product(cdx, bdy),
-          wide_product(cdx, ady) - wide_product(adx, cdy),
-          wide_product(adx, bdy) - wide_product(bdx, ady)};
-}
-
-/// sign(fa m.bc + fb m.ca + fc m.ab), the positive and the negative terms summed apart as 256-bit
-/// magnitudes (every factor below 2^127, the sums below 2^252).
-inline Sign sign_of_terms(int128_t fa, int128_t fb, int128_t fc, const Minors& m) noexcept {
-  U256 pos{{0, 0, 0, 0}}, neg{{0, 0, 0, 0}};
-  auto term = [&](int128_t f, int128_t minor) {
-    if (minor == 0 || f == 0) return;
-    const uint128_t mf = static_cast<uint128_t>(f < 0 ? -f : f);
-    const uint128_t mm = static_cast<uint128_t>(minor < 0 ? -minor : minor);
-    add_to((f < 0) != (minor < 0) ? neg : pos, mul_128x128(mf, mm));
-  };
-  term(fa, m.bc);
-  term(fb, m.ca);
-  term(fc, m.ab);
-  return compare(pos, neg);
-}
-
-/// incircle exactly in integers, or false when the exponents are too far apart.
 inline bool incircle_integer(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
                              Sign& out) noexcept {
-  std::int64_t X[8];
-  if (!to_common_grid<61>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y}, X)) return false;
-  const std::int64_t adx = X[0] - X[6], ady = X[1] - X[7], bdx = X[2] - X[6];
-  const std::int64_t bdy = X[3] - X[7], cdx = X[4] - X[6], cdy = X[5] - X[7];
-  const auto lift = [](std::int64_t x, std::int64_t y) {
-    return static_cast<uint128_t>(wide_product(x, x) + wide_product(y, y));
-  };
-  const uint128_t alift = lift(adx, ady), blift = lift(bdx, bdy), clift = lift(cdx, cdy);
-  // det = alift bc + blift ca + clift ab, the lifts nonnegative (sign_of_terms without their
-  // sign tests: measured 3% fewer instructions on near-degenerate calls).
-  const Minors m = minors(adx, ady, bdx, bdy, cdx, cdy);
-  U256 pos{{0, 0, 0, 0}}, neg{{0, 0, 0, 0}};
-  auto term = [&](uint128_t lift, int128_t minor) {
-    if (minor == 0 || lift == 0) return;
-    add_to(minor < 0 ? neg : pos,
-           mul_128x128(lift, static_cast<uint128_t>(minor < 0 ? -minor : minor)));
-  };
-  term(alift, m.bc);
-  term(blift, m.ca);
-  term(clift, m.ab);
-  out = compare(pos, neg);
-  return true;
+  return integer_sign<61>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y}, [](const auto& v) {
+    return formula::incircle(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]);
+  }, out);
 }
 
-/// orient3d exactly in integers, or false when the exponents are too far apart.
 inline bool orient3d_integer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                              Sign& out) noexcept {
-  std::int64_t X[12];
-  if (!to_common_grid<62>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z}, X))
-    return false;
-  const std::int64_t adx = X[0] - X[9], ady = X[1] - X[10], adz = X[2] - X[11];
-  const std::int64_t bdx = X[3] - X[9], bdy = X[4] - X[10], bdz = X[5] - X[11];
-  const std::int64_t cdx = X[6] - X[9], cdy = X[7] - X[10], cdz = X[8] - X[11];
-  // det = adz bc + bdz ca + cdz ab
-  out = sign_of_terms(adz, bdz, cdz, minors(adx, ady, bdx, bdy, cdx, cdy));
-  return true;
+  return integer_sign<62>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z},
+                          [](const auto& v) {
+                            return formula::orient3d(v[0], v[1], v[2], v[3], v[4], v[5], v[6],
+                                                     v[7], v[8], v[9], v[10], v[11]);
+                          }, out);
+}
+
+inline bool insphere_integer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                             const Point3& e, Sign& out) noexcept {
+  return integer_sign<60>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z, e.x, e.y,
+                           e.z},
+                          [](const auto& v) {
+                            return formula::insphere(v[0], v[1], v[2], v[3], v[4], v[5], v[6],
+                                                     v[7], v[8], v[9], v[10], v[11], v[12],
+                                                     v[13], v[14]);
+                          }, out);
 }
 
 }  // namespace detail

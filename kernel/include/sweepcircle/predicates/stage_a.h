@@ -78,16 +78,6 @@ inline ValuePermanent lift(const Leaf& x, const Leaf& y, const Leaf& z) noexcept
   return {v, v};
 }
 
-}  // namespace detail
-
-/// Stage A's trees have Leaf leaves and ValuePermanent nodes.
-template <>
-struct formula::node_type<detail::Leaf> {
-  using type = detail::ValuePermanent;
-};
-
-namespace detail {
-
 /// Stage A's result: the rounded determinant, its permanent and the bound on its error.
 struct Filter {
   double det;
