@@ -52,7 +52,7 @@ const bool registered = [] {
                   [](const P2& a, const P2& b, const P2& c, const P2&) {
                     return static_cast<int>(CGAL::compare_distance_to_point(a, b, c));
                   });
-  for (const Family& fam : spatial_families()) {
+  for (const Family& fam : orient3d_families())
     benchmark::RegisterBenchmark((std::string("orient3d/") + fam.name + "/cgal_epick").c_str(),
                                  [fam](benchmark::State& s) {
                                    const std::vector<P3> pts = to_cgal(fam.get().points3);
@@ -61,6 +61,7 @@ const bool registered = [] {
                                      return static_cast<int>(CGAL::orientation(a, b, c, d));
                                    });
                                  });
+  for (const Family& fam : insphere_families())
     benchmark::RegisterBenchmark((std::string("insphere/") + fam.name + "/cgal_epick").c_str(),
                                  [fam](benchmark::State& s) {
                                    const std::vector<P3> pts = to_cgal(fam.get().points3);
@@ -70,7 +71,6 @@ const bool registered = [] {
                                          CGAL::side_of_oriented_sphere(a, b, c, d, e));
                                    });
                                  });
-  }
   return true;
 }();
 

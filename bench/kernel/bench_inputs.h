@@ -141,6 +141,78 @@ inline const Workload& degenerate_line() {
   return w;
 }
 
+/// On the plane z = x + y, each coordinate moved by up to 2 ulps: orient3d of any four is
+/// nearly zero.
+inline const Workload& near_plane() {
+  static const Workload w = [] {
+    Workload w;
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::uniform_int_distribution<int> k(-2, 2);
+    w.points3.resize(stream_size);
+    for (auto& q : w.points3) {
+      const double x = u(rng()), y = u(rng());
+      q = {ulps(x, k(rng())), ulps(y, k(rng())), ulps(x + y, k(rng()))};
+    }
+    return w;
+  }();
+  return w;
+}
+
+/// Exactly degenerate integer input: integer points of the plane 3x + 5y - 7z = 11 (coplanar).
+inline const Workload& degenerate_plane() {
+  static const Workload w = [] {
+    std::uniform_int_distribution<int> t(-100000, 100000);
+    Workload w;
+    w.points3.resize(stream_size);
+    for (auto& q : w.points3) {
+      const double s = t(rng()), r = t(rng());  // (2, 1, 0) + s (5, -3, 0) + r (0, 7, 5)
+      q = {2.0 + 5.0 * s, 1.0 - 3.0 * s + 7.0 * r, 5.0 * r};
+    }
+    return w;
+  }();
+  return w;
+}
+
+/// On the unit sphere, rounded to doubles: insphere of any five is nearly zero.
+inline const Workload& near_sphere() {
+  static const Workload w = [] {
+    Workload w;
+    std::normal_distribution<double> g(0.0, 1.0);
+    w.points3.resize(stream_size);
+    for (auto& q : w.points3) {
+      const double x = g(rng()), y = g(rng()), z = g(rng());
+      const double r = std::sqrt(x * x + y * y + z * z);
+      q = {x / r, y / r, z / r};
+    }
+    return w;
+  }();
+  return w;
+}
+
+/// Exactly degenerate integer input: the lattice points of the sphere x^2 + y^2 + z^2 = 75^2
+/// offset by (100, 200, 300), shuffled (every five are cospherical).
+inline const Workload& degenerate_sphere() {
+  static const Workload w = [] {
+    std::vector<sc::Point3> sphere;
+    const long r = 75;
+    for (long x = -r; x <= r; ++x)
+      for (long y = -r; y <= r; ++y) {
+        const long z2 = r * r - x * x - y * y;
+        if (z2 < 0) continue;
+        const long z = std::lround(std::sqrt(static_cast<double>(z2)));
+        if (z * z != z2) continue;
+        sphere.push_back({100.0 + x, 200.0 + y, 300.0 + z});
+        if (z != 0) sphere.push_back({100.0 + x, 200.0 + y, 300.0 - z});
+      }
+    std::shuffle(sphere.begin(), sphere.end(), rng());
+    Workload w;
+    w.points3.resize(stream_size);
+    for (std::size_t i = 0; i < stream_size; ++i) w.points3[i] = sphere[i % sphere.size()];
+    return w;
+  }();
+  return w;
+}
+
 /// The nastiest exponent mixes: every call mixes coordinates near DBL_MAX (random full
 /// mantissas, exponents 1020..1023) with subnormal ones (random full mantissas), so the stage-A
 /// filter overflows and every call takes the exact stage at its widest (differences of about
@@ -248,8 +320,18 @@ inline const std::vector<Family>& compare_distance_families() {
   return f;
 }
 /// The 3D workloads (streaming windows of Workload::points3).
-inline const std::vector<Family>& spatial_families() {
-  static const std::vector<Family> f{{"random_stream", random_stream}, {"extreme_mix", extreme_mix}};
+inline const std::vector<Family>& orient3d_families() {
+  static const std::vector<Family> f{{"random_stream", random_stream},
+                                     {"near_degenerate", near_plane},
+                                     {"degenerate", degenerate_plane},
+                                     {"extreme_mix", extreme_mix}};
+  return f;
+}
+inline const std::vector<Family>& insphere_families() {
+  static const std::vector<Family> f{{"random_stream", random_stream},
+                                     {"near_degenerate", near_sphere},
+                                     {"degenerate", degenerate_sphere},
+                                     {"extreme_mix", extreme_mix}};
   return f;
 }
 

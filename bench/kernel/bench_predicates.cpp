@@ -40,7 +40,7 @@ void register_kernel(const char* kname) {
             return static_cast<int>(K::compare_distance(a, b, c));
           });
         });
-  for (const Family& fam : spatial_families()) {
+  for (const Family& fam : orient3d_families())
     benchmark::RegisterBenchmark(
         (std::string("orient3d/") + fam.name + "/" + kname).c_str(), [fam](benchmark::State& s) {
           run_spatial(s, fam.get().points3,
@@ -49,6 +49,7 @@ void register_kernel(const char* kname) {
                         return static_cast<int>(K::orient3d(a, b, c, d));
                       });
         });
+  for (const Family& fam : insphere_families())
     benchmark::RegisterBenchmark(
         (std::string("insphere/") + fam.name + "/" + kname).c_str(), [fam](benchmark::State& s) {
           run_spatial(s, fam.get().points3,
@@ -57,7 +58,6 @@ void register_kernel(const char* kname) {
                         return static_cast<int>(K::insphere(a, b, c, d, e));
                       });
         });
-  }
 }
 
 const bool registered = [] {

@@ -25,8 +25,10 @@
 #pragma once
 
 #include <cstdint>
+#include <cstddef>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 #include "../types.h"
 #include "formulas.h"
@@ -178,60 +180,55 @@ inline WideInt<Words> operator-(const WideInt<Words>& a, const WideInt<Words>& b
   return r;
 }
 
-/// A value's magnitude as N words and its sign (v: int64, __int128 or a WideInt).
-template <int N>
-struct Magnitude {
-  std::uint64_t w[N];
-  bool negative;
-};
-inline Magnitude<1> magnitude(std::int64_t v) noexcept {
-  const std::uint64_t u = static_cast<std::uint64_t>(v);
-  return {{v < 0 ? 0 - u : u}, v < 0};
-}
-inline Magnitude<2> magnitude(int128_t v) noexcept {
-  const uint128_t u = static_cast<uint128_t>(v < 0 ? -v : v);  // |v| < 2^127 (Bounded's bound)
-  return {{static_cast<std::uint64_t>(u), static_cast<std::uint64_t>(u >> 64)}, v < 0};
+/// The two's complement words of an int64, an __int128 or a WideInt, and how many there are.
+template <class X>
+inline constexpr int words_in = sizeof(X) / 8;
+inline void words_of(std::int64_t v, std::uint64_t* w) noexcept { w[0] = static_cast<std::uint64_t>(v); }
+inline void words_of(int128_t v, std::uint64_t* w) noexcept {
+  w[0] = static_cast<std::uint64_t>(v);
+  w[1] = static_cast<std::uint64_t>(static_cast<uint128_t>(v) >> 64);
 }
 template <int N>
-inline Magnitude<N> magnitude(const WideInt<N>& v) noexcept {
-  Magnitude<N> m;
-  m.negative = (v.w[N - 1] >> 63) != 0;
-  const std::uint64_t flip = 0 - static_cast<std::uint64_t>(m.negative);
-  std::uint64_t carry = m.negative;
-  for (int i = 0; i < N; ++i) {  // conditional negation: (w ^ flip) + carry
-    const uint128_t t = static_cast<uint128_t>(v.w[i] ^ flip) + carry;
-    m.w[i] = static_cast<std::uint64_t>(t);
-    carry = static_cast<std::uint64_t>(t >> 64);
-  }
-  return m;
+inline void words_of(const WideInt<N>& v, std::uint64_t* w) noexcept {
+  for (int i = 0; i < N; ++i) w[i] = v.w[i];
 }
 
-/// x y in Words words, truncated (the caller's bound says nothing is lost): the magnitudes
-/// multiplied word by word, the sign applied at the end.
-template <int Words, class X, class Y>
+/// x y in Words words (x, y: int64, __int128 or WideInt; NX, NY: the operand is known to be
+/// nonnegative, a lift). The product of the operands' words read as unsigned, less
+/// 2^(64 na) y when x < 0 and 2^(64 nb) x when y < 0, is x y modulo 2^(64 (na + nb)); it is
+/// kept to Words words, which the caller's bound says hold it (two's complement, sign-extended
+/// when Words > na + nb). No negation of the operands or the result: the corrections touch only
+/// the top words.
+template <int Words, bool NX = false, bool NY = false, class X, class Y>
 inline WideInt<Words> wide_product(const X& x, const Y& y) noexcept {
-  const auto a = magnitude(x);
-  const auto b = magnitude(y);
-  constexpr int na = sizeof(a.w) / sizeof(a.w[0]), nb = sizeof(b.w) / sizeof(b.w[0]);
+  constexpr int na = words_in<X>, nb = words_in<Y>, n = na + nb < Words ? na + nb : Words;
+  std::uint64_t a[na], b[nb];
+  words_of(x, a);
+  words_of(y, b);
   WideInt<Words> r;
   for (int i = 0; i < Words; ++i) r.w[i] = 0;
   for (int i = 0; i < na; ++i) {
     std::uint64_t carry = 0;
-    for (int j = 0; j < nb && i + j < Words; ++j) {
-      const uint128_t t = static_cast<uint128_t>(a.w[i]) * b.w[j] + r.w[i + j] + carry;
+    for (int j = 0; j < nb && i + j < n; ++j) {
+      const uint128_t t = static_cast<uint128_t>(a[i]) * b[j] + r.w[i + j] + carry;
       r.w[i + j] = static_cast<std::uint64_t>(t);
       carry = static_cast<std::uint64_t>(t >> 64);
     }
-    if (i + nb < Words) r.w[i + nb] = carry;
+    if (i + nb < n) r.w[i + nb] = carry;
   }
-  const bool negative = a.negative != b.negative;
-  const std::uint64_t flip = 0 - static_cast<std::uint64_t>(negative);
-  std::uint64_t carry = negative;
-  for (int i = 0; i < Words; ++i) {
-    const uint128_t t = static_cast<uint128_t>(r.w[i] ^ flip) + carry;
-    r.w[i] = static_cast<std::uint64_t>(t);
-    carry = static_cast<std::uint64_t>(t >> 64);
-  }
+  auto subtract_at = [&r](int at, const std::uint64_t* v, int nv, std::uint64_t mask) {
+    std::uint64_t borrow = 0;
+    for (int j = 0; at + j < n; ++j) {
+      const std::uint64_t vj = j < nv ? v[j] & mask : 0;
+      const uint128_t t = static_cast<uint128_t>(r.w[at + j]) - vj - borrow;
+      r.w[at + j] = static_cast<std::uint64_t>(t);
+      borrow = static_cast<std::uint64_t>(t >> 64) & 1;
+    }
+  };
+  if constexpr (!NX) subtract_at(na, b, nb, 0 - (a[na - 1] >> 63));
+  if constexpr (!NY) subtract_at(nb, a, na, 0 - (b[nb - 1] >> 63));
+  const std::uint64_t fill = 0 - (r.w[n - 1] >> 63);
+  for (int i = n; i < Words; ++i) r.w[i] = fill;
   return r;
 }
 
@@ -298,7 +295,7 @@ inline auto operator*(const Bounded<A, NA>& x, const Bounded<B, NB>& y) noexcept
   if constexpr (std::is_integral_v<S> || std::is_same_v<S, int128_t>)
     return R{static_cast<S>(convert<S>(x.v) * convert<S>(y.v))};
   else
-    return R{wide_product<sizeof(S) / 8>(x.v, y.v)};
+    return R{wide_product<sizeof(S) / 8, NA, NB>(x.v, y.v)};
 }
 
 /// A sum of squares is nonnegative: the lift's bound is the squares' plus one bit per doubling.
@@ -319,58 +316,53 @@ inline Sign sign_of_integer(const Bounded<B, N>& v) noexcept {
   return sign_of_integer(v.v);
 }
 
+/// evaluate(leaves...) on Bounded<Bits> leaves made from X (each built in place: a copy of X
+/// into an array of leaves, stored as words and read back as pairs, stalled store forwarding).
+template <int Bits, class Evaluate, std::size_t... I>
+inline auto on_leaves(Evaluate evaluate, const std::int64_t* X, std::index_sequence<I...>) noexcept {
+  return evaluate(Bounded<Bits>{X[I]}...);
+}
+
 /// The predicate `evaluate` (a formulas.h point-level function) on the call's values as integers
 /// of the common grid of Bits bits, or false when they are not on one.
 template <int Bits, int N, class Evaluate>
 inline bool integer_sign(const double (&values)[N], Evaluate evaluate, Sign& out) noexcept {
   std::int64_t X[N];
   if (!to_common_grid<Bits>(values, X)) return false;
-  Bounded<Bits> leaves[N];
-  for (int i = 0; i < N; ++i) leaves[i] = {X[i]};
-  out = sign_of_integer(evaluate(leaves));
+  out = sign_of_integer(on_leaves<Bits>(evaluate, X, std::make_index_sequence<N>()));
   return true;
 }
 
 /// The integer stage of each predicate: formulas.h's point-level function on the grid's integers,
 /// or false when the exponents are too far apart.
 inline bool orient2d_integer(const Point2& a, const Point2& b, const Point2& c, Sign& out) noexcept {
-  return integer_sign<62>({a.x, a.y, b.x, b.y, c.x, c.y}, [](const auto& v) {
-    return formula::orient2d(v[0], v[1], v[2], v[3], v[4], v[5]);
-  }, out);
+  return integer_sign<62>({a.x, a.y, b.x, b.y, c.x, c.y},
+                          [](const auto&... v) { return formula::orient2d(v...); }, out);
 }
 
 inline bool compare_distance_integer(const Point2& o, const Point2& p, const Point2& q,
                                      Sign& out) noexcept {
-  return integer_sign<62>({o.x, o.y, p.x, p.y, q.x, q.y}, [](const auto& v) {
-    return formula::compare_distance(v[0], v[1], v[2], v[3], v[4], v[5]);
-  }, out);
+  return integer_sign<62>({o.x, o.y, p.x, p.y, q.x, q.y},
+                          [](const auto&... v) { return formula::compare_distance(v...); }, out);
 }
 
 inline bool incircle_integer(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
                              Sign& out) noexcept {
-  return integer_sign<61>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y}, [](const auto& v) {
-    return formula::incircle(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]);
-  }, out);
+  return integer_sign<61>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y},
+                          [](const auto&... v) { return formula::incircle(v...); }, out);
 }
 
 inline bool orient3d_integer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                              Sign& out) noexcept {
   return integer_sign<62>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z},
-                          [](const auto& v) {
-                            return formula::orient3d(v[0], v[1], v[2], v[3], v[4], v[5], v[6],
-                                                     v[7], v[8], v[9], v[10], v[11]);
-                          }, out);
+                          [](const auto&... v) { return formula::orient3d(v...); }, out);
 }
 
 inline bool insphere_integer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                              const Point3& e, Sign& out) noexcept {
-  return integer_sign<60>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z, e.x, e.y,
-                           e.z},
-                          [](const auto& v) {
-                            return formula::insphere(v[0], v[1], v[2], v[3], v[4], v[5], v[6],
-                                                     v[7], v[8], v[9], v[10], v[11], v[12],
-                                                     v[13], v[14]);
-                          }, out);
+  return integer_sign<60>(
+      {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z, e.x, e.y, e.z},
+      [](const auto&... v) { return formula::insphere(v...); }, out);
 }
 
 }  // namespace detail
