@@ -5,9 +5,12 @@
 //   stage A  the determinant in double with a proven error bound (error_bounds.h), derived from
 //            the predicate's one tree in formulas.h (predicates/stage_a.h); returns when the
 //            sign is certain -- nearly every call on ordinary input; inline;
-//   stage B+ out of line (predicates/adaptive_stages.h): floating-point expansions for inputs in
-//            the safe exponent range, and wide fixed-width integers (ExactKernel<>, no heap) for
-//            inputs whose intermediate values could overflow or underflow.
+//   stage B+ out of line (predicates/adaptive_stages.h): fixed-width integers when the call's
+//            coordinates share a short common grid (integer_stage.h), floating-point
+//            expansions B to D for inputs in the safe exponent range (expansion_stages.h), and
+//            wide fixed-width integers (ExactKernel<>, no heap) for inputs whose intermediate
+//            values could overflow or underflow; each of them formulas.h's tree on its own
+//            number type.
 // The result is the exact sign for every finite double input. NaN and infinite coordinates are
 // outside the contract: debug builds (NDEBUG not defined) stop at an assertion at every entry
 // point; release builds return an unspecified sign, with no undefined behaviour. The

@@ -4,7 +4,8 @@
 // After Shewchuk (1997), Sections 2 and 3. An expansion is a sum of doubles ("components"),
 // stored in increasing order of magnitude, pairwise nonoverlapping; its value is the exact sum.
 // Every routine here is exact provided no operation overflows and no product underflows -- the
-// callers guarantee that with detail::safe_exponent_range (predicates/adaptive_stages.h).
+// callers guarantee that with detail::safe_exponent_range (predicates/adaptive_stages.h); the
+// stages that use it are predicates/expansion_stages.h.
 // Round-to-nearest-even is assumed (fp_environment.h), as Shewchuk's fast_expansion_sum needs.
 //
 // Storage is fixed-size arrays on the stack (Expansion<N>, N the worst-case length known at

@@ -8,7 +8,9 @@
 //   FloatKernel (non-robust baseline)    float_kernel.h
 //   Counting<K> (call and stage counts)  counting_kernel.h
 //   expansion arithmetic                 expansion.h (two_sum, two_product, expansions)
-//   the exact stages                     predicates/adaptive_stages.h, predicates/integer_stage.h
+//   each predicate's one description     predicates/formulas.h (the trees every stage evaluates)
+//   the stages                           predicates/stage_a.h, integer_stage.h,
+//                                        expansion_stages.h, adaptive_stages.h (the ladder)
 //   CgalKernel<K> (needs CGAL)           cgal_kernel.h, include it yourself
 //
 // The free functions below are exact for every finite double input. NaN or infinite coordinates
