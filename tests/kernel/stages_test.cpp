@@ -345,13 +345,20 @@ template <int Bits, int N>
 void expect_same_grid(const double (&v)[N], int i, int& accepted, int& rejected) {
   namespace d = sc::detail;
   std::int64_t scaled[N], bits[N];
-  const bool s = d::to_common_grid_by_scaling<Bits>(v, scaled), b = d::to_common_grid_by_bits<Bits>(v, bits);
+  int span_s, span_b;
+  const bool s = d::to_common_grid_by_scaling<Bits>(v, scaled, span_s),
+             b = d::to_common_grid_by_bits<Bits>(v, bits, span_b);
   ASSERT_EQ(s, b) << "case " << i << ", " << N << " values, " << Bits << " bits";
   if (!s) return void(++rejected);
   ++accepted;
   int j = -1;  // scaled = bits * 2^j for one j >= 0 (the bit test's grid is the coarsest common one)
+  ASSERT_TRUE(span_s == Bits || span_s == span_b) << "case " << i;  // scaled to the top, or the bit test
   for (int k = 0; k < N; ++k) {
     ASSERT_EQ(scaled[k] == 0, bits[k] == 0) << "case " << i;
+    // the span bounds the bit test's integers (the narrow grids rely on it)
+    if (bits[k] != 0) {
+      ASSERT_LT(std::llabs(bits[k]), std::int64_t{1} << span_b) << "case " << i << " value " << k;
+    }
     if (bits[k] == 0) continue;
     if (j < 0) j = __builtin_ctzll(static_cast<std::uint64_t>(scaled[k])) - __builtin_ctzll(static_cast<std::uint64_t>(bits[k]));
     ASSERT_GE(j, 0) << "case " << i;
@@ -474,6 +481,23 @@ static_assert(std::is_same_v<decltype(sc::formula::insphere(L60{}, L60{}, L60{},
                                                             L60{}, L60{}, L60{}, L60{}, L60{}, L60{},
                                                             L60{}, L60{}, L60{})),
                              d::Bounded<312>>);
+// The narrow grids keep every node within an __int128.
+template <int B>
+using N = d::Bounded<B>;
+static_assert(std::is_same_v<decltype(sc::formula::incircle(
+                                 N<d::incircle_narrow_bits>{}, N<d::incircle_narrow_bits>{},
+                                 N<d::incircle_narrow_bits>{}, N<d::incircle_narrow_bits>{},
+                                 N<d::incircle_narrow_bits>{}, N<d::incircle_narrow_bits>{},
+                                 N<d::incircle_narrow_bits>{}, N<d::incircle_narrow_bits>{}))::storage,
+                             d::int128_t>);
+using O = N<d::orient3d_narrow_bits>;
+static_assert(std::is_same_v<decltype(sc::formula::orient3d(O{}, O{}, O{}, O{}, O{}, O{}, O{}, O{},
+                                                            O{}, O{}, O{}, O{}))::storage,
+                             d::int128_t>);
+using I = N<d::insphere_narrow_bits>;
+static_assert(std::is_same_v<decltype(sc::formula::insphere(I{}, I{}, I{}, I{}, I{}, I{}, I{}, I{},
+                                                            I{}, I{}, I{}, I{}, I{}, I{}, I{}))::storage,
+                             d::int128_t>);
 static_assert(std::is_same_v<d::Bounded<127>::storage, d::int128_t>);
 static_assert(std::is_same_v<d::Bounded<252>::storage, d::WideInt<4>>);
 static_assert(std::is_same_v<d::Bounded<312>::storage, d::WideInt<5>>);

@@ -20,6 +20,8 @@
 //   incircle                   61 -> 252 bits (4 words)
 //   orient3d                   62 -> 192 bits (4 words; the products of z and a minor 3)
 //   insphere                   60 -> 312 bits (5 words)
+// and, when the grid's integers are short (integer input, lattice points), a narrow grid with
+// every node within an __int128: incircle 29 bits, orient3d 40, insphere 23.
 // See to_common_grid for when the stage applies (close exponents, or short mantissas such as
 // integers of any spread below 2^bits).
 #pragma once
@@ -40,8 +42,10 @@ __extension__ typedef __int128 int128_t;
 __extension__ typedef unsigned __int128 uint128_t;
 
 /// to_common_grid's test on the bits of each value (its comment), for any finite values.
+/// `span`: every |X[i]| < 2^span (when accepted).
 template <int Bits, int N>
-inline bool to_common_grid_by_bits(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
+inline bool to_common_grid_by_bits(const double (&v)[N], std::int64_t (&X)[N],
+                                   int& span) noexcept {
   static_assert(Bits >= 53 && Bits <= 62, "a 53-bit mantissa shifted into an int64");
   // Branch-free: zeros get low = +big and top = -big so that they bound nothing.
   constexpr int big = 1 << 20;
@@ -65,7 +69,8 @@ inline bool to_common_grid_by_bits(const double (&v)[N], std::int64_t (&X)[N]) n
     const int top = zero ? -big : e0 + 53;
     hi = top > hi ? top : hi;
   }
-  if (hi - lo > Bits) return false;  // (all zero: hi = -big < lo, every X = 0 below)
+  span = hi - lo;
+  if (span > Bits) return false;  // (all zero: hi = -big < lo, every X = 0 below)
   for (int i = 0; i < N; ++i) {
     const std::uint64_t m = mant[i] << ((low[i] - lo) & 63);  // zeros: 0 << anything
     X[i] = static_cast<std::int64_t>((m ^ (0 - neg[i])) + neg[i]);  // conditional negation
@@ -80,7 +85,8 @@ inline bool to_common_grid_by_bits(const double (&v)[N], std::int64_t (&X)[N]) n
 /// test's times a power of two, so the signs are the same. Outside that range of hi (coordinates
 /// below about 2^-960 or from 2^Bits up) the bit test decides.
 template <int Bits, int N>
-inline bool to_common_grid_by_scaling(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
+inline bool to_common_grid_by_scaling(const double (&v)[N], std::int64_t (&X)[N],
+                                      int& span) noexcept {
   static_assert(Bits >= 53 && Bits <= 62, "a 53-bit mantissa shifted into an int64");
   std::uint64_t top_bits = 0;  // the largest magnitude's (nonnegative doubles order as their bits)
   for (int i = 0; i < N; ++i) {
@@ -91,7 +97,8 @@ inline bool to_common_grid_by_scaling(const double (&v)[N], std::int64_t (&X)[N]
   }
   const int field = static_cast<int>(top_bits >> 52);  // largest = m 2^(field - 1023), m in [1, 2)
   const int k = Bits + 1022 - field;                    // Bits - hi, hi = field - 1022
-  if (k < 0 || k > 1023) return to_common_grid_by_bits<Bits>(v, X);
+  if (k < 0 || k > 1023) return to_common_grid_by_bits<Bits>(v, X, span);
+  span = Bits;  // the integers are scaled up to the top
   const std::uint64_t scale_bits = static_cast<std::uint64_t>(k + 1023) << 52;
   double scale;
   std::memcpy(&scale, &scale_bits, sizeof scale);
@@ -110,15 +117,16 @@ inline bool to_common_grid_by_scaling(const double (&v)[N], std::int64_t (&X)[N]
 /// multiple of 2^(e0 + ctz(M)). So E = min(e0 + ctz M) and the test is max(e0 + 53) - E <= Bits.
 /// Integers and short mantissas (the classroom grid, integer input) pass whatever their spread.
 /// (to_common_grid_by_bits; to_common_grid_by_scaling gives the same answer another way.)
+/// `span`: every |X[i]| < 2^span (when accepted; at most Bits).
 template <int Bits, int N>
-inline bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N]) noexcept {
+inline bool to_common_grid(const double (&v)[N], std::int64_t (&X)[N], int& span) noexcept {
   // Measured (bench/kernel): scaling takes a quarter less time on orient2d's near-degenerate
   // and degenerate calls (six values), and more on incircle's (eight) -- fewer instructions but
   // a longer chain of dependent ones, which the caller waits for.
   if constexpr (N <= 6)
-    return to_common_grid_by_scaling<Bits>(v, X);
+    return to_common_grid_by_scaling<Bits>(v, X, span);
   else
-    return to_common_grid_by_bits<Bits>(v, X);
+    return to_common_grid_by_bits<Bits>(v, X, span);
 }
 
 // ---- integers wider than __int128 --------------------------------------------------------------
@@ -324,43 +332,58 @@ inline auto on_leaves(Evaluate evaluate, const std::int64_t* X, std::index_seque
 }
 
 /// The predicate `evaluate` (a formulas.h point-level function) on the call's values as integers
-/// of the common grid of Bits bits, or false when they are not on one.
-template <int Bits, int N, class Evaluate>
+/// of the common grid of Bits bits, or false when they are not on one. When the grid spans at
+/// most Narrow bits (small integer input, the lattice points of a circle), the narrower
+/// instantiation runs: the same tree with every node in at most an __int128.
+template <int Bits, int Narrow, int N, class Evaluate>
 inline bool integer_sign(const double (&values)[N], Evaluate evaluate, Sign& out) noexcept {
+  static_assert(Narrow <= Bits, "the narrow grid is the smaller");
   std::int64_t X[N];
-  if (!to_common_grid<Bits>(values, X)) return false;
+  int span;
+  if (!to_common_grid<Bits>(values, X, span)) return false;
+  if (Narrow < Bits && span <= Narrow) {
+    out = sign_of_integer(on_leaves<Narrow>(evaluate, X, std::make_index_sequence<N>()));
+    return true;
+  }
   out = sign_of_integer(on_leaves<Bits>(evaluate, X, std::make_index_sequence<N>()));
   return true;
 }
 
+/// The narrow grids: the most bits whose tree stays within 127 bits (integer_stage.h, top).
+inline constexpr int incircle_narrow_bits = 29;   // 4 (b + 1) + 4 = 124
+inline constexpr int orient3d_narrow_bits = 40;   // 3 (b + 1) + 3 = 126
+inline constexpr int insphere_narrow_bits = 23;   // 5 (b + 1) + 7 = 127
+
 /// The integer stage of each predicate: formulas.h's point-level function on the grid's integers,
 /// or false when the exponents are too far apart.
 inline bool orient2d_integer(const Point2& a, const Point2& b, const Point2& c, Sign& out) noexcept {
-  return integer_sign<62>({a.x, a.y, b.x, b.y, c.x, c.y},
+  return integer_sign<62, 62>({a.x, a.y, b.x, b.y, c.x, c.y},
                           [](const auto&... v) { return formula::orient2d(v...); }, out);
 }
 
 inline bool compare_distance_integer(const Point2& o, const Point2& p, const Point2& q,
                                      Sign& out) noexcept {
-  return integer_sign<62>({o.x, o.y, p.x, p.y, q.x, q.y},
+  return integer_sign<62, 62>({o.x, o.y, p.x, p.y, q.x, q.y},
                           [](const auto&... v) { return formula::compare_distance(v...); }, out);
 }
 
 inline bool incircle_integer(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
                              Sign& out) noexcept {
-  return integer_sign<61>({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y},
-                          [](const auto&... v) { return formula::incircle(v...); }, out);
+  return integer_sign<61, incircle_narrow_bits>(
+      {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y},
+      [](const auto&... v) { return formula::incircle(v...); }, out);
 }
 
 inline bool orient3d_integer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                              Sign& out) noexcept {
-  return integer_sign<62>({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z},
-                          [](const auto&... v) { return formula::orient3d(v...); }, out);
+  return integer_sign<62, orient3d_narrow_bits>(
+      {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z},
+      [](const auto&... v) { return formula::orient3d(v...); }, out);
 }
 
 inline bool insphere_integer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                              const Point3& e, Sign& out) noexcept {
-  return integer_sign<60>(
+  return integer_sign<60, insphere_narrow_bits>(
       {a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z, e.x, e.y, e.z},
       [](const auto&... v) { return formula::insphere(v...); }, out);
 }
