@@ -607,4 +607,57 @@ TEST(IntegerStage, InsphereWindowEdges) {
   EXPECT_EQ(s, Oracle::insphere(big[0], big[1], big[2], big[3], big[4]));
 }
 
+
+/// Each integer stage at the widest integers of both of its grids, against the oracle: grids
+/// spanning k bits for k around each narrow width and at the full widths, with magnitudes at the
+/// top of the span (where a wrong width bookkeeping would overflow), so that the narrow
+/// instantiation runs up to its limit and the wide one just past it. (The bounds are loose by a
+/// bit: a narrow grid taken 2 bits too wide is caught here, 1 bit not, as the
+/// geometry keeps the terms below the bound.)
+TEST(IntegerStage, BothGridsAtTheirWidestIntegersAgreeWithOracle) {
+  namespace d = sc::detail;
+  Rng rng(53);
+  int accepted = 0;
+  auto coordinate = [&](int k) {  // an integer below 2^k, mostly near the top
+    const double unit = k > 53 ? std::ldexp(1.0, k - 53) : 1.0;  // 53-bit mantissas
+    const double top = std::ldexp(1.0, k) - unit;
+    const double any = unit * std::round(std::uniform_real_distribution<double>(-1, 1)(rng) * (top / unit));
+    const double choices[] = {top, -top, std::ldexp(1.0, k - 1), -std::ldexp(1.0, k - 1), 1.0, 0.0, any};
+    return choices[std::uniform_int_distribution<int>(0, 6)(rng)];
+  };
+  std::vector<int> widths = {60, 61, 62};
+  for (int narrow : {d::insphere_narrow_bits, d::incircle_narrow_bits, d::orient3d_narrow_bits})
+    for (int k = narrow - 1; k <= narrow + 4; ++k) widths.push_back(k);
+  for (int k : widths) {
+    for (int i = 0; i < cases(400); ++i) {
+      std::array<sc::Point3, 5> p;
+      for (auto& q : p) q = {coordinate(k), coordinate(k), coordinate(k)};
+      p[4].x = 1.0;  // the grid's unit is in every call: the span is k
+      const auto& [a, b, c, e, f] = p;
+      const sc::Point2 a2{a.x, a.y}, b2{b.x, b.y}, c2{c.x, c.y}, e2{f.x, f.y};
+      sc::Sign s;
+      if (d::orient2d_integer(a2, b2, e2, s)) {
+        ++accepted;
+        ASSERT_EQ(s, Oracle::orient2d(a2, b2, e2)) << k << " " << show(p);
+      }
+      if (d::compare_distance_integer(a2, b2, e2, s)) {
+        ASSERT_EQ(s, Oracle::compare_distance(a2, b2, e2)) << k << " " << show(p);
+      }
+      if (d::incircle_integer(a2, b2, c2, e2, s)) {
+        ++accepted;
+        ASSERT_EQ(s, Oracle::incircle(a2, b2, c2, e2)) << k << " " << show(p);
+      }
+      if (d::orient3d_integer(a, b, c, f, s)) {
+        ++accepted;
+        ASSERT_EQ(s, Oracle::orient3d(a, b, c, f)) << k << " " << show(p);
+      }
+      if (d::insphere_integer(a, b, c, e, f, s)) {
+        ++accepted;
+        ASSERT_EQ(s, Oracle::insphere(a, b, c, e, f)) << k << " " << show(p);
+      }
+    }
+  }
+  EXPECT_GT(accepted, cases(400) * int(widths.size()));  // every width accepted by some predicate
+}
+
 }  // namespace

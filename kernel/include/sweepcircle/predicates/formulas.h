@@ -61,7 +61,7 @@ auto orient2d_tree(const L& acx, const L& acy, const L& bcx, const L& bcy) {
 /// incircle of the differences ad = a - d, bd = b - d, cd = c - d.
 template <class L>
 auto incircle_tree(const L& adx, const L& ady, const L& bdx, const L& bdy, const L& cdx,
-                const L& cdy) {
+                   const L& cdy) {
   const auto alift = lift(adx, ady), blift = lift(bdx, bdy), clift = lift(cdx, cdy);
   return alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) +
          clift * (adx * bdy - bdx * ady);
@@ -70,7 +70,7 @@ auto incircle_tree(const L& adx, const L& ady, const L& bdx, const L& bdy, const
 /// orient3d of the differences ad = a - d, bd = b - d, cd = c - d.
 template <class L>
 auto orient3d_tree(const L& adx, const L& ady, const L& adz, const L& bdx, const L& bdy,
-                const L& bdz, const L& cdx, const L& cdy, const L& cdz) {
+                   const L& bdz, const L& cdx, const L& cdy, const L& cdz) {
   return adz * (bdx * cdy - cdx * bdy) + bdz * (cdx * ady - adx * cdy) +
          cdz * (adx * bdy - bdx * ady);
 }
@@ -78,8 +78,8 @@ auto orient3d_tree(const L& adx, const L& ady, const L& adz, const L& bdx, const
 /// insphere of the differences ae = a - e, ..., de = d - e.
 template <class L>
 auto insphere_tree(const L& aex, const L& aey, const L& aez, const L& bex, const L& bey,
-                const L& bez, const L& cex, const L& cey, const L& cez, const L& dex,
-                const L& dey, const L& dez) {
+                   const L& bez, const L& cex, const L& cey, const L& cez, const L& dex,
+                   const L& dey, const L& dez) {
   const auto ab = aex * bey - bex * aey;
   const auto bc = bex * cey - cex * bey;
   const auto cd = cex * dey - dex * cey;
@@ -111,15 +111,15 @@ auto orient2d(const T& ax, const T& ay, const T& bx, const T& by, const T& cx, c
 
 template <class T>
 auto incircle(const T& ax, const T& ay, const T& bx, const T& by, const T& cx, const T& cy,
-           const T& dx, const T& dy) {
+              const T& dx, const T& dy) {
   const auto adx = ax - dx, ady = ay - dy, bdx = bx - dx, bdy = by - dy, cdx = cx - dx,
-          cdy = cy - dy;
+             cdy = cy - dy;
   return incircle_tree(adx, ady, bdx, bdy, cdx, cdy);
 }
 
 template <class T>
 auto orient3d(const T& ax, const T& ay, const T& az, const T& bx, const T& by, const T& bz,
-           const T& cx, const T& cy, const T& cz, const T& dx, const T& dy, const T& dz) {
+              const T& cx, const T& cy, const T& cz, const T& dx, const T& dy, const T& dz) {
   const auto adx = ax - dx, ady = ay - dy, adz = az - dz;
   const auto bdx = bx - dx, bdy = by - dy, bdz = bz - dz;
   const auto cdx = cx - dx, cdy = cy - dy, cdz = cz - dz;
@@ -128,8 +128,8 @@ auto orient3d(const T& ax, const T& ay, const T& az, const T& bx, const T& by, c
 
 template <class T>
 auto insphere(const T& ax, const T& ay, const T& az, const T& bx, const T& by, const T& bz,
-           const T& cx, const T& cy, const T& cz, const T& dx, const T& dy, const T& dz,
-           const T& ex, const T& ey, const T& ez) {
+              const T& cx, const T& cy, const T& cz, const T& dx, const T& dy, const T& dz,
+              const T& ex, const T& ey, const T& ez) {
   const auto aex = ax - ex, aey = ay - ey, aez = az - ez;
   const auto bex = bx - ex, bey = by - ey, bez = bz - ez;
   const auto cex = cx - ex, cey = cy - ey, cez = cz - ez;
